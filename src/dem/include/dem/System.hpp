@@ -1,0 +1,191 @@
+/**
+ * @file System.hpp
+ * @brief The public face of libdem: a soft-sphere DEM system that the
+ *        coupling layer (src/demCoupling) drives.
+ *
+ * This header is the contract between libdem and its callers. libdem knows
+ * nothing of OpenFOAM. A caller
+ *   1. fills a Settings, adds materials, walls and particles,
+ *   2. each coupling step reads positions/velocities/radii, sets per-particle
+ *      fluid coupling (explicit force and torque, optionally an implicit drag
+ *      coefficient beta and the fluid velocity at the particle),
+ *   3. calls advance(dtOuter), which runs dtOuter/dt sub-steps of dt.
+ *
+ * Units are SI throughout. Vectors are Eigen::Vector3d.
+ */
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace dem {
+
+using Vec3 = Eigen::Vector3d;
+
+/// Any bad input or impossible request: the message names the problem.
+struct Error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Mechanical properties of one particle type or wall (paper Table 1, Table 4).
+struct Material {
+  std::string name;
+  double density = 0.0;          ///< kg/m3 (unused for walls)
+  double youngsModulus = 0.0;    ///< Y, Pa
+  double poissonRatio = 0.3;     ///< nu
+  double restitution = 0.9;      ///< e, against a body of the same material
+  double slidingFriction = 0.1;  ///< mu_s, Coulomb limit (eq. 5)
+  double rollingFriction = 0.0;  ///< mu_r, constant-torque model (eq. 7)
+};
+
+/// Choices made once at start-up (the contact loop is compiled per choice).
+struct Settings {
+  double timeStep = 1e-5;            ///< dt_DEM, s
+  Vec3 gravity = Vec3(0, 0, -9.81);  ///< m/s2
+  /// Largest allowed dt as a fraction of the smallest Rayleigh time; a larger
+  /// dt is refused with a message giving both.
+  double rayleighFraction = 0.35;
+  double skinFraction = 0.3;  ///< Verlet skin as a fraction of the largest diameter
+  int reorderEvery = 1000;    ///< re-sort particles along the cells every N rebuilds (0: never)
+  int threads = 0;            ///< OpenMP threads (0: OMP_NUM_THREADS / all)
+  /// Contact law: "hertzMindlin" (paper sec. 2.1); room for "linear" etc.
+  std::string contactModel = "hertzMindlin";
+  /// Rolling resistance: "constantTorque" (eq. 7) or "none"
+  std::string rollingModel = "constantTorque";
+  /// Pair properties between two materials: "paper" = Table 1 mixing rules;
+  /// restitution/friction of a pair default to the lower of the two unless
+  /// set with setPairProperties().
+};
+
+/// Read-only per-step statistics.
+struct Stats {
+  std::uint64_t steps = 0;          ///< sub-steps done since construction/restart
+  double time = 0.0;                ///< simulated DEM time, s
+  std::uint64_t neighbourRebuilds = 0;
+  std::size_t contacts = 0;         ///< particle-particle contacts now
+  std::size_t wallContacts = 0;     ///< particle-wall contacts now
+  double maxOverlapRatio = 0.0;     ///< max overlap / diameter in the last step
+};
+
+class SystemImpl;
+
+/**
+ * @brief The DEM system. Particles are stored structure-of-arrays; index i is
+ *        a storage slot that may change when particles are re-ordered, id(i)
+ *        is the stable identity.
+ */
+class System {
+ public:
+  explicit System(const Settings& settings);
+  ~System();
+  System(System&&) noexcept;
+  System& operator=(System&&) noexcept;
+  System(const System&) = delete;
+  System& operator=(const System&) = delete;
+
+  // ---- set-up ---------------------------------------------------------------
+  /// @return material index; throws on non-positive Y, density, nu out of (-1, 0.5), e out of (0, 1]
+  int addMaterial(const Material& m);
+  /// @return index of the material with this name; throws Error listing the known names
+  int materialIndex(const std::string& name) const;
+  /// Override the restitution/friction used between materials a and b.
+  void setPairProperties(int a, int b, double restitution, double slidingFriction,
+                         double rollingFriction);
+
+  /// Infinite plane (or bounded to |in-plane offset from point| <= halfExtent
+  /// when halfExtent > 0); particles live on the side the normal points to.
+  /// @return wall index
+  int addPlaneWall(const Vec3& point, const Vec3& normal, int material,
+                   double halfExtent = 0.0, const std::string& name = "plane");
+  /// Inside of a finite vertical (z-axis) cylinder of the given radius
+  /// centred on (cx, cy), from zMin to zMax (the side wall only; add planes
+  /// for bottom and top).
+  int addCylinderWall(double cx, double cy, double radius, double zMin, double zMax,
+                      int material, const std::string& name = "cylinder");
+  /// Triangulated surface from an ASCII or binary STL file.
+  int addStlWall(const std::string& path, int material, const std::string& name = "stl");
+
+  /// Add one particle; throws Error on radius <= 0 or unknown material.
+  /// @return its stable id
+  std::int64_t addParticle(const Vec3& position, const Vec3& velocity, double radius,
+                           int material);
+
+  /// Throws Error if a particle overlaps a wall by more than its radius or
+  /// lies outside every wall-bounded region, or if dt is unsafe. Called by
+  /// advance() once automatically.
+  void checkSetUp() const;
+
+  // ---- the particles (SoA, index i in [0, size())) -----------------------
+  std::size_t size() const;
+  const std::vector<Vec3>& positions() const;
+  const std::vector<Vec3>& velocities() const;
+  const std::vector<Vec3>& angularVelocities() const;
+  const std::vector<Vec3>& forces() const;   ///< total force of the last sub-step
+  const std::vector<double>& radii() const;
+  const std::vector<double>& masses() const;
+  const std::vector<std::int64_t>& ids() const;
+  const std::vector<int>& materials() const;
+  const std::vector<int>& contactCounts() const;  ///< particle + wall contacts, last step
+
+  // ---- fluid coupling: held constant over one advance() -----------------
+  /// Explicit external force and torque on each particle (N, N m). Size = size().
+  std::vector<Vec3>& externalForces();
+  std::vector<Vec3>& externalTorques();
+  /// Optional implicit drag: beta[i] (kg/s) and fluid velocity u[i]; each
+  /// sub-step adds beta (u - v) with v treated implicitly in the velocity
+  /// update, so a large beta stays stable. beta = 0 switches it off.
+  std::vector<double>& dragCoefficients();
+  std::vector<Vec3>& fluidVelocities();
+
+  // ---- time stepping ---------------------------------------------------------
+  /// Run round(dtOuter/dt) sub-steps; throws Error if dtOuter is not an
+  /// integer multiple of dt (relative tolerance 1e-9).
+  void advance(double dtOuter);
+  /// One sub-step of dt.
+  void step();
+  double timeStep() const;
+  /// Change dt (e.g. a bed packed at 5e-6 s then run at 1e-5 s); checked
+  /// against the Rayleigh limit like the initial one.
+  void setTimeStep(double dt);
+  /// Change gravity (e.g. to switch it off in a test).
+  void setGravity(const Vec3& g);
+  /// Smallest Rayleigh time over the particles, s.
+  double rayleighTime() const;
+  const Stats& stats() const;
+  const Settings& settings() const;
+
+  // ---- energies (tests, logs) --------------------------------------------------
+  double kineticEnergy() const;         ///< translational + rotational
+  double potentialEnergyGravity() const;
+  double elasticEnergy() const;         ///< stored in the normal springs
+
+  // ---- I/O -------------------------------------------------------------------
+  /// Exact binary restart: a restarted run continues bit-identically.
+  void writeRestart(const std::string& path) const;
+  static System readRestart(const std::string& path);
+  /// VTK PolyData of the particles (id, diameter, velocity, angular velocity,
+  /// force, contact count), readable by ParaView and python3-vtk9.
+  void writeVtp(const std::string& path) const;
+
+ private:
+  std::unique_ptr<SystemImpl> impl_;
+};
+
+/// A .pvd time series of .vtp files.
+class PvdSeries {
+ public:
+  explicit PvdSeries(std::string pvdPath);
+  /// Append (time, file relative to the .pvd folder) and rewrite the .pvd.
+  void add(double time, const std::string& vtpRelativePath);
+
+ private:
+  std::string path_;
+  std::vector<std::pair<double, std::string>> entries_;
+};
+
+}  // namespace dem
