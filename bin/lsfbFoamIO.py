@@ -1,0 +1,64 @@
+"""Small readers for OpenFOAM ASCII files, for lsfbDemFoam's scripts and tests
+(no paraFoam, no PyFoam: /usr/bin/python3 with numpy only)."""
+import re
+
+import numpy as np
+
+
+def _strip_comments(text):
+    text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
+    return re.sub(r"//[^\n]*", "", text)
+
+
+def _parse_list(body, start):
+    """Parse 'N ( ... )' starting at index start of body; returns (array, end)."""
+    m = re.compile(r"\s*(\d+)\s*\(").match(body, start)
+    if not m:
+        raise ValueError("no list at position %d" % start)
+    n = int(m.group(1))
+    depth, i = 1, m.end()
+    j = i
+    while depth:
+        c = body[j]
+        depth += (c == "(") - (c == ")")
+        j += 1
+    inner = body[i:j - 1].replace("(", " ").replace(")", " ")
+    values = np.array(inner.split(), dtype=float)
+    if n and values.size % n == 0 and values.size // n > 1:
+        values = values.reshape(n, values.size // n)
+    return values, j
+
+
+def read_internal_field(path):
+    """internalField of a vol field file: uniform value or the nonuniform list."""
+    with open(path) as f:
+        body = _strip_comments(f.read())
+    m = re.search(r"internalField\s+nonuniform\s+List<\w+>", body)
+    if m:
+        return _parse_list(body, m.end())[0]
+    m = re.search(r"internalField\s+uniform\s+([^;]+);", body)
+    if m:
+        v = m.group(1).strip().strip("()").split()
+        return np.array(v, dtype=float)
+    raise ValueError(f"{path}: no internalField")
+
+
+def read_label_list(path):
+    """owner/neighbour/cellDist style files: a plain list of numbers."""
+    with open(path) as f:
+        body = _strip_comments(f.read())
+    body = body[body.index("}", body.index("FoamFile")) + 1:] if "FoamFile" in body else body
+    m = re.search(r"\d+\s*\(", body)
+    return _parse_list(body, m.start())[0].astype(int)
+
+
+def read_boundary(path):
+    """constant/polyMesh/boundary: {patch: (type, nFaces, startFace)}."""
+    with open(path) as f:
+        body = _strip_comments(f.read())
+    body = body[body.index("}", body.index("FoamFile")) + 1:]
+    out = {}
+    for m in re.finditer(r"(\w+)\s*\{([^}]*)\}", body):
+        d = dict(re.findall(r"(\w+)\s+([^;]+);", m.group(2)))
+        out[m.group(1)] = (d.get("type"), int(d["nFaces"]), int(d["startFace"]))
+    return out
