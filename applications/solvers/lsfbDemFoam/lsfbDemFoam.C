@@ -1,0 +1,193 @@
+/*---------------------------------------------------------------------------*\
+    lsfbDemFoam: unresolved CFD-DEM for liquid-solid fluidized beds
+-------------------------------------------------------------------------------
+Application
+    lsfbDemFoam
+
+Description
+    Unresolved CFD-DEM solver for liquid-solid fluidized beds: PIMPLE on the
+    volume-averaged Navier-Stokes equations (VANS model A or B, Ferreira et
+    al. 2023 eqs. 10-15) coupled to libdem through libdemCoupling.
+
+    One time step = one coupling interval dt_CFD (controlDict deltaT):
+      1. coupling: forces on the particles, DEM sub-steps of dt_DEM
+         (advance(dt_CFD)), void fraction, particle -> fluid source;
+      2. PIMPLE: momentum with the implicit drag, pressure with the void
+         fraction in continuity (d(eps)/dt on by default, switchable in
+         couplingProperties: ddtVoidFraction).
+    Time scheme: Euler (BDF1) as in the paper.
+
+    Pressure: p is kinematic [m2/s2] and excludes the hydrostatic part,
+    p = (p_total - rho_f g.x)/rho_f; the buoyancy acts on the particles
+    explicitly (eq. 18).  The total bed pressure drop rho_f (p_in - p_out)
+    then equals M (rho_p - rho_f) g/(rho_p A) (eq. 35) in a fluidized bed.
+
+    Writes at each write time U, p, phi, voidFraction, Fpf (force of the
+    fluid on the particles per unit volume, N/m3), the particles as an
+    OpenFOAM cloud (lagrangian/demCloud), an exact DEM restart
+    (<time>/dem/system.restart) and VTK/demCloud_<time>.vtp + demCloud.pvd.
+    Restarts from any write time (startFrom latestTime etc.).
+
+    Log per step: time, particles, DEM/coupling/CFD wall time, continuity
+    error, bed height, ETA.
+
+Usage
+    lsfbDemFoam [-case dir]
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "pimpleControl.H"
+#include "demCoupling.H"
+#include "gravityMeshObject.H"
+
+#include <chrono>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+Foam::string hms(const double s)
+{
+    const long t = long(s + 0.5);
+    char buf[64];
+    std::snprintf
+    (
+        buf, sizeof(buf), "%ld:%02ld:%02ld", t/3600, (t/60)%60, t%60
+    );
+    return Foam::string(buf);
+}
+
+} // End anonymous namespace
+
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Unresolved CFD-DEM solver for liquid-solid fluidized beds"
+        " (VANS model A/B + libdem)"
+    );
+
+    #include "postProcess.H"
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControl.H"
+    #include "createFields.H"
+    #include "initContinuityErrs.H"
+
+    // The coupling interval is deltaT: fixed, a multiple of dt_DEM
+    if (runTime.controlDict().getOrDefault<bool>("adjustTimeStep", false))
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "adjustTimeStep must be off: deltaT is the coupling interval"
+            << " dt_CFD, a fixed multiple of dt_DEM"
+            << exit(FatalIOError);
+    }
+    coupling.cloud().checkCouplingStep
+    (
+        runTime.deltaTValue(), runTime.controlDict()
+    );
+
+    const bool modelA = (coupling.model() == lsfb::vansModel::A);
+
+    coupling.report(Info);
+    Info<< "Coupling interval dt_CFD = " << runTime.deltaTValue() << " s = "
+        << label(std::round(runTime.deltaTValue()/coupling.cloud().timeStep()))
+        << " DEM steps" << nl
+        << "Pressure p: kinematic, without hydrostatics;"
+        << " Pa = rho_f * p (rho_f = " << rhoFluid.value() << ")" << nl
+        << endl;
+
+    using clock = std::chrono::steady_clock;
+    const auto tStart = clock::now();
+    const scalar simStart = runTime.value();
+    scalar sumDEM = 0, sumCoupling = 0, sumCFD = 0;
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl;
+
+        // 1. Coupling: forces, DEM, void fraction, momentum source
+        coupling.evolve(U, p);
+
+        epsf = fvc::interpolate(eps);
+        alphaPhi = epsf*phi;
+
+        // 2. PIMPLE
+        const auto tCFD0 = clock::now();
+        while (pimple.loop())
+        {
+            #include "UEqn.H"
+
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+        }
+
+        #include "continuityErrs.H"
+        const scalar wallCFD =
+            std::chrono::duration<double>(clock::now() - tCFD0).count();
+
+        runTime.write();
+        if (runTime.writeTime())
+        {
+            coupling.write();
+        }
+
+        // 3. Log
+        const scalar wDEM = coupling.wallDEM();
+        const scalar wCpl = coupling.wallCoupling();
+        sumDEM += wDEM;
+        sumCoupling += wCpl;
+        sumCFD += wallCFD;
+        const scalar wStep = wDEM + wCpl + wallCFD;
+        const double elapsed =
+            std::chrono::duration<double>(clock::now() - tStart).count();
+        const scalar done = runTime.value() - simStart;
+        const scalar left = runTime.endTime().value() - runTime.value();
+        const double eta = (done > 0) ? elapsed*left/done : 0;
+
+        Info<< "    particles " << coupling.cloud().size()
+            << "  wall DEM " << wDEM << " s, coupling " << wCpl
+            << " s, CFD " << wallCFD << " s ("
+            << label(100*wDEM/max(wStep, SMALL)) << "/"
+            << label(100*wCpl/max(wStep, SMALL)) << "/"
+            << label(100*wallCFD/max(wStep, SMALL)) << " %)" << nl
+            << "    bed height " << coupling.cloud().bedHeight() << " m"
+            << "  eps [" << gMin(eps.primitiveField()) << ", "
+            << gMax(eps.primitiveField()) << "]"
+            << "  elapsed " << hms(elapsed) << "  ETA " << hms(eta)
+            << nl << endl;
+    }
+
+    const double elapsed =
+        std::chrono::duration<double>(clock::now() - tStart).count();
+    const scalar simulated = runTime.value() - simStart;
+    const scalar tot = max(sumDEM + sumCoupling + sumCFD, SMALL);
+    const label n = coupling.cloud().size();
+    const scalar nSub = simulated/coupling.cloud().timeStep();
+
+    Info<< "Summary: simulated " << simulated << " s in " << elapsed
+        << " s wall = " << elapsed/max(simulated, SMALL)
+        << " s wall per simulated second" << nl
+        << "    split DEM " << sumDEM << " s (" << 100*sumDEM/tot
+        << " %), coupling " << sumCoupling << " s ("
+        << 100*sumCoupling/tot << " %), CFD " << sumCFD << " s ("
+        << 100*sumCFD/tot << " %)" << nl
+        << "    DEM particle-steps per second "
+        << (sumDEM > 0 ? n*nSub/sumDEM : 0) << nl << endl;
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}

@@ -1,0 +1,943 @@
+/*---------------------------------------------------------------------------*\
+    lsfbDemFoam: unresolved CFD-DEM for liquid-solid fluidized beds
+\*---------------------------------------------------------------------------*/
+
+#include "demCloud.H"
+#include "dem/Insertion.hpp"
+#include "Time.H"
+#include "OSspecific.H"
+#include "passiveParticleCloud.H"
+#include "IOField.H"
+#include "OFstream.H"
+#include "mathematicalConstants.H"
+#include "Tuple2.H"
+
+#include <algorithm>
+#include <unordered_map>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+
+inline Foam::vector toFoam(const dem::Vec3& v)
+{
+    return Foam::vector(v.x(), v.y(), v.z());
+}
+
+inline dem::Vec3 toDem(const Foam::vector& v)
+{
+    return dem::Vec3(v.x(), v.y(), v.z());
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::lsfb::demCloud::readMaterials(const dictionary& dict)
+{
+    for (const entry& e : dict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry " << e.keyword() << " of materials is not a"
+                << " sub-dictionary" << exit(FatalIOError);
+        }
+        const dictionary& md = e.dict();
+
+        dem::Material m;
+        m.name = e.keyword();
+        m.density = md.get<scalar>("density");
+        m.youngsModulus = md.get<scalar>("youngsModulus");
+        m.poissonRatio = md.get<scalar>("poissonRatio");
+        m.restitution = md.get<scalar>("restitution");
+        m.slidingFriction = md.get<scalar>("slidingFriction");
+        m.rollingFriction = md.get<scalar>("rollingFriction");
+
+        try
+        {
+            system_->addMaterial(m);
+        }
+        catch (const dem::Error& err)
+        {
+            FatalIOErrorInFunction(md)
+                << "Material " << m.name << ": " << err.what()
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+void Foam::lsfb::demCloud::readPairs(const dictionary& dict)
+{
+    for (const entry& e : dict)
+    {
+        const dictionary& pd = e.dict();
+        const wordList mats(pd.get<wordList>("materials"));
+        if (mats.size() != 2)
+        {
+            FatalIOErrorInFunction(pd)
+                << "Entry 'materials' of pair " << e.keyword()
+                << " must name two materials, got " << mats
+                << exit(FatalIOError);
+        }
+        try
+        {
+            system_->setPairProperties
+            (
+                system_->materialIndex(mats[0]),
+                system_->materialIndex(mats[1]),
+                pd.get<scalar>("restitution"),
+                pd.get<scalar>("slidingFriction"),
+                pd.get<scalar>("rollingFriction")
+            );
+        }
+        catch (const dem::Error& err)
+        {
+            FatalIOErrorInFunction(pd)
+                << "Pair " << e.keyword() << ": " << err.what()
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+void Foam::lsfb::demCloud::readWalls(const dictionary& dict)
+{
+    const boundBox& bb = mesh_.bounds();
+
+    for (const entry& e : dict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry " << e.keyword() << " of walls is not a"
+                << " sub-dictionary" << exit(FatalIOError);
+        }
+        const dictionary& wd = e.dict();
+        const word name(e.keyword());
+        const word type(wd.get<word>("type"));
+
+        try
+        {
+            const int mat =
+                system_->materialIndex(wd.get<word>("material"));
+
+            if (type == "plane")
+            {
+                const vector point(wd.get<vector>("point"));
+                vector normal(wd.get<vector>("normal"));
+                if (mag(normal) < VSMALL)
+                {
+                    FatalIOErrorInFunction(wd)
+                        << "Wall " << name << ": zero 'normal'"
+                        << exit(FatalIOError);
+                }
+                normal /= mag(normal);
+                const scalar halfExtent =
+                    wd.getOrDefault<scalar>("halfExtent", 0);
+                system_->addPlaneWall
+                (
+                    toDem(point), toDem(normal), mat, halfExtent, name
+                );
+                if (normal.z() > 0.99)
+                {
+                    bedBase_ = max(bedBase_, point.z());
+                }
+            }
+            else if (type == "cylinder")
+            {
+                // Centre, radius and extent default to the mesh bounds
+                const vector c(wd.getOrDefault<vector>("centre", bb.centre()));
+                scalar radius = 0;
+                if (!wd.readIfPresent("radius", radius))
+                {
+                    const vector span(bb.span());
+                    if (mag(span.x() - span.y()) > 0.01*span.x())
+                    {
+                        FatalIOErrorInFunction(wd)
+                            << "Wall " << name << ": the mesh bounds are"
+                            << " not round (span " << span << "); give"
+                            << " 'radius'" << exit(FatalIOError);
+                    }
+                    radius = 0.25*(span.x() + span.y());
+                }
+                const scalar zMin =
+                    wd.getOrDefault<scalar>("zMin", bb.min().z());
+                const scalar zMax =
+                    wd.getOrDefault<scalar>("zMax", bb.max().z());
+                system_->addCylinderWall
+                (
+                    c.x(), c.y(), radius, zMin, zMax, mat, name
+                );
+                Info<< "    wall " << name << ": cylinder centre ("
+                    << c.x() << ' ' << c.y() << ") radius " << radius
+                    << " z " << zMin << " .. " << zMax << nl;
+            }
+            else if (type == "box")
+            {
+                // The four vertical planes of the mesh bounding box
+                const point& lo = bb.min();
+                const point& hi = bb.max();
+                system_->addPlaneWall
+                (
+                    toDem(lo), dem::Vec3(1, 0, 0), mat, 0, name + "_x0"
+                );
+                system_->addPlaneWall
+                (
+                    toDem(hi), dem::Vec3(-1, 0, 0), mat, 0, name + "_x1"
+                );
+                system_->addPlaneWall
+                (
+                    toDem(lo), dem::Vec3(0, 1, 0), mat, 0, name + "_y0"
+                );
+                system_->addPlaneWall
+                (
+                    toDem(hi), dem::Vec3(0, -1, 0), mat, 0, name + "_y1"
+                );
+                Info<< "    wall " << name << ": box sides " << lo << " "
+                    << hi << nl;
+            }
+            else if (type == "stl")
+            {
+                fileName f(wd.get<fileName>("file"));
+                f.expand();
+                if (!f.isAbsolute())
+                {
+                    f = mesh_.time().path()/f;
+                }
+                system_->addStlWall(f, mat, name);
+            }
+            else
+            {
+                FatalIOErrorInFunction(wd)
+                    << "Wall " << name << ": unknown type " << type << nl
+                    << "Valid wall types are: (box cylinder plane stl)"
+                    << exit(FatalIOError);
+            }
+        }
+        catch (const dem::Error& err)
+        {
+            FatalIOErrorInFunction(wd)
+                << "Wall " << name << ": " << err.what()
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+void Foam::lsfb::demCloud::insert(const dictionary& dict)
+{
+    const label n = dict.get<label>("number");
+    const scalar d = dict.get<scalar>("diameter");
+    const word matName(dict.get<word>("material"));
+    const label seed = dict.get<label>("seed");
+    const vector v0(dict.getOrDefault<vector>("velocity", Zero));
+    const dictionary& rd = dict.subDict("region");
+    const word rtype(rd.get<word>("type"));
+
+    try
+    {
+        const int mat = system_->materialIndex(matName);
+
+        if (rtype == "box")
+        {
+            dem::BoxRegion r;
+            r.min = toDem(rd.get<vector>("min"));
+            r.max = toDem(rd.get<vector>("max"));
+            dem::insertParticles
+            (
+                *system_, r, n, 0.5*d, mat, std::uint64_t(seed), toDem(v0)
+            );
+        }
+        else if (rtype == "cylinder")
+        {
+            const boundBox& bb = mesh_.bounds();
+            dem::CylinderRegion r;
+            const vector c(rd.getOrDefault<vector>("centre", bb.centre()));
+            r.cx = c.x();
+            r.cy = c.y();
+            r.radius = rd.get<scalar>("radius");
+            r.zMin = rd.get<scalar>("zMin");
+            r.zMax = rd.get<scalar>("zMax");
+            dem::insertParticles
+            (
+                *system_, r, n, 0.5*d, mat, std::uint64_t(seed), toDem(v0)
+            );
+        }
+        else
+        {
+            FatalIOErrorInFunction(rd)
+                << "Unknown region type " << rtype << nl
+                << "Valid region types are: (box cylinder)"
+                << exit(FatalIOError);
+        }
+    }
+    catch (const dem::Error& err)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Insertion: " << err.what() << exit(FatalIOError);
+    }
+    Info<< "    inserted " << n << " particles, d = " << d << " m, "
+        << matName << nl;
+
+    const dictionary* sdPtr = dict.findDict("settle");
+    if (sdPtr)
+    {
+        const dictionary& sd = *sdPtr;
+        dem::SettleOptions opts;
+        const scalar dtSettle = sd.get<scalar>("timeStep");
+        opts.maxTime = sd.get<scalar>("maxTime");
+        sd.readIfPresent("checkInterval", opts.checkInterval);
+        sd.readIfPresent("dampingTime", opts.dampingTime);
+        sd.readIfPresent
+        (
+            "kineticEnergyPerParticle", opts.kineticEnergyPerParticle
+        );
+
+        try
+        {
+            system_->setTimeStep(dtSettle);
+            const auto t0 = mesh_.time().elapsedClockTime();
+            const double ts = dem::settle(*system_, opts);
+            Info<< "    settled for " << ts << " s (dt " << dtSettle
+                << " s) in " << mesh_.time().elapsedClockTime() - t0
+                << " s wall; kinetic energy " << system_->kineticEnergy()
+                << " J" << nl;
+        }
+        catch (const dem::Error& err)
+        {
+            FatalIOErrorInFunction(sd)
+                << "Settling: " << err.what() << exit(FatalIOError);
+        }
+    }
+
+    fileName out;
+    if (dict.readIfPresent("writePackedBed", out))
+    {
+        out.expand();
+        if (!out.isAbsolute())
+        {
+            out = mesh_.time().path()/out;
+        }
+        system_->writeRestart(out);
+        Info<< "    packed bed written to " << out << nl;
+    }
+}
+
+
+void Foam::lsfb::demCloud::buildFromDict(const vector& g)
+{
+    dem::Settings s;
+    s.timeStep = timeStep_;
+    s.gravity = toDem(g);
+
+    const dictionary* sdPtr = dict_.findDict("settings");
+    if (sdPtr)
+    {
+        const dictionary& sd = *sdPtr;
+        sd.readIfPresent("rayleighFraction", s.rayleighFraction);
+        sd.readIfPresent("skinFraction", s.skinFraction);
+        label reorder = s.reorderEvery;
+        sd.readIfPresent("reorderEvery", reorder);
+        s.reorderEvery = int(reorder);
+        label threads = s.threads;
+        sd.readIfPresent("threads", threads);
+        s.threads = int(threads);
+        word w;
+        if (sd.readIfPresent("contactModel", w))
+        {
+            s.contactModel = w;
+        }
+        if (sd.readIfPresent("rollingModel", w))
+        {
+            s.rollingModel = w;
+        }
+    }
+
+    try
+    {
+        system_.reset(new dem::System(s));
+    }
+    catch (const dem::Error& err)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "settings: " << err.what() << exit(FatalIOError);
+    }
+
+    readMaterials(dict_.subDict("materials"));
+    const dictionary* pairs = dict_.findDict("pairs");
+    if (pairs)
+    {
+        readPairs(*pairs);
+    }
+    readWalls(dict_.subDict("walls"));
+    insert(dict_.subDict("particles").subDict("insertion"));
+}
+
+
+Foam::label Foam::lsfb::demCloud::walk(const point& p, label c) const
+{
+    const labelList& own = mesh_.faceOwner();
+    const labelList& nei = mesh_.faceNeighbour();
+    const vectorField& Sf = mesh_.faceAreas();
+    const vectorField& Cf = mesh_.faceCentres();
+    const cellList& cellFaces = mesh_.cells();
+    const label nInternal = mesh_.nInternalFaces();
+
+    // Enough steps to cross the mesh several times
+    const label maxSteps = 200;
+
+    for (label step = 0; step < maxSteps; ++step)
+    {
+        // The face whose plane p lies farthest beyond (outward normal)
+        scalar worst = 0;
+        label worstFace = -1;
+        for (const label f : cellFaces[c])
+        {
+            const scalar sign = (own[f] == c) ? 1 : -1;
+            const scalar dist =
+                sign*((p - Cf[f]) & Sf[f])/(mag(Sf[f]) + VSMALL);
+            if (dist > worst)
+            {
+                worst = dist;
+                worstFace = f;
+            }
+        }
+
+        if (worstFace < 0)
+        {
+            return c;   // inside every face plane: inside the cell
+        }
+        if (worstFace >= nInternal)
+        {
+            return -1;  // beyond a boundary face
+        }
+        c = (own[worstFace] == c) ? nei[worstFace] : own[worstFace];
+    }
+
+    return -1;
+}
+
+
+Foam::label Foam::lsfb::demCloud::locateOne
+(
+    const point& p,
+    const label start,
+    const label,
+    bool& snapped
+) const
+{
+    snapped = false;
+    if (start >= 0)
+    {
+        const label c = walk(p, start);
+        if (c >= 0)
+        {
+            return c;
+        }
+    }
+
+    const label c = mesh_.findCell(p);
+    if (c >= 0)
+    {
+        return c;
+    }
+
+    // Outside every cell: attach to the nearest cell when within one
+    // diameter of the mesh bounds (polygonal wall vs round DEM wall)
+    boundBox bb(mesh_.bounds());
+    bb.min() -= vector::one*dMax_;
+    bb.max() += vector::one*dMax_;
+    if (bb.contains(p))
+    {
+        snapped = true;
+        return mesh_.findNearestCell(p);
+    }
+    return -1;
+}
+
+
+Foam::fileName Foam::lsfb::demCloud::restartPath(const word& timeName) const
+{
+    return mesh_.time().path()/timeName/"dem"/"system.restart";
+}
+
+
+void Foam::lsfb::demCloud::updateDiameters()
+{
+    const std::vector<double>& r = system_->radii();
+    dMax_ = 0;
+    dMean_ = 0;
+    for (const double ri : r)
+    {
+        dMax_ = max(dMax_, 2*ri);
+        dMean_ += 2*ri;
+    }
+    if (!r.empty())
+    {
+        dMean_ /= scalar(r.size());
+    }
+}
+
+
+void Foam::lsfb::demCloud::writePvd() const
+{
+    const fileName dir(mesh_.time().path()/"VTK");
+    const scalar tNow = mesh_.time().value();
+
+    // (time, file) of every demCloud_<time>.vtp up to now
+    List<Tuple2<scalar, word>> entries;
+    for (const fileName& f : readDir(dir, fileName::FILE))
+    {
+        const fileName name(f.name());
+        const std::string prefix("demCloud_");
+        if (name.size() > prefix.size() + 4 && name.ext() == "vtp"
+         && name.substr(0, prefix.size()) == prefix)
+        {
+            const std::string tName
+            (
+                name.substr(prefix.size(), name.size() - prefix.size() - 4)
+            );
+            scalar t = 0;
+            if (readScalar(tName, t) && t <= tNow + SMALL)
+            {
+                entries.append(Tuple2<scalar, word>(t, word(name)));
+            }
+        }
+    }
+    Foam::sort
+    (
+        entries,
+        [](const Tuple2<scalar, word>& a, const Tuple2<scalar, word>& b)
+        {
+            return a.first() < b.first();
+        }
+    );
+
+    OFstream os(dir/"demCloud.pvd");
+    os  << "<?xml version=\"1.0\"?>\n"
+        << "<VTKFile type=\"Collection\" version=\"0.1\""
+        << " byte_order=\"LittleEndian\">\n<Collection>\n";
+    for (const auto& e : entries)
+    {
+        os  << "  <DataSet timestep=\"" << e.first()
+            << "\" group=\"\" part=\"0\" file=\"" << e.second()
+            << "\"/>\n";
+    }
+    os  << "</Collection>\n</VTKFile>\n";
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::lsfb::demCloud::demCloud(const fvMesh& mesh, const vector& g)
+:
+    mesh_(mesh),
+    dict_
+    (
+        IOobject
+        (
+            "demProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    system_(),
+    timeStep_(0),
+    frozen_(dict_.getOrDefault<bool>("frozen", false)),
+    nParticles0_(0),
+    cells_(),
+    ids_(),
+    oldSlot_(),
+    bedBase_(mesh.bounds().min().z()),
+    nSnapped_(0),
+    dMax_(0),
+    dMean_(0)
+{
+    if (!dict_.readIfPresent("timeStep", timeStep_) || timeStep_ <= 0)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Missing or non-positive entry 'timeStep' (dt_DEM [s])"
+            << exit(FatalIOError);
+    }
+
+    // The bed base (highest upward plane) is known from the walls entry
+    // even when the walls themselves come from a restart file
+    const dictionary* wallsPtr = dict_.findDict("walls");
+    if (wallsPtr)
+    {
+        for (const entry& e : *wallsPtr)
+        {
+            if (e.isDict() && e.dict().getOrDefault<word>("type", "") == "plane")
+            {
+                vector n(e.dict().get<vector>("normal"));
+                n /= mag(n) + VSMALL;
+                if (n.z() > 0.99)
+                {
+                    bedBase_ =
+                        max(bedBase_, e.dict().get<vector>("point").z());
+                }
+            }
+        }
+    }
+
+    const fileName rst(restartPath(mesh.time().timeName()));
+
+    Info<< "demCloud: reading " << dict_.objectPath() << nl;
+
+    if (isFile(rst))
+    {
+        Info<< "    restart from " << rst << nl;
+        try
+        {
+            system_.reset(new dem::System(dem::System::readRestart(rst)));
+        }
+        catch (const dem::Error& err)
+        {
+            FatalErrorInFunction
+                << "Cannot read DEM restart " << rst << ": " << err.what()
+                << exit(FatalError);
+        }
+    }
+    else
+    {
+        const dictionary& pd = dict_.subDict("particles");
+        const word source(pd.get<word>("source"));
+
+        if (source == "packedBed")
+        {
+            fileName f(pd.get<fileName>("file"));
+            f.expand();
+            if (!f.isAbsolute())
+            {
+                f = mesh.time().path()/f;
+            }
+            if (!isFile(f))
+            {
+                FatalIOErrorInFunction(pd)
+                    << "Packed-bed file " << f << " (entry 'file') not found"
+                    << exit(FatalIOError);
+            }
+            Info<< "    packed bed from " << f
+                << " (particles, materials and walls of the file)" << nl;
+            try
+            {
+                system_.reset(new dem::System(dem::System::readRestart(f)));
+            }
+            catch (const dem::Error& err)
+            {
+                FatalIOErrorInFunction(pd)
+                    << "Cannot read packed bed " << f << ": " << err.what()
+                    << exit(FatalIOError);
+            }
+        }
+        else if (source == "insertion")
+        {
+            buildFromDict(g);
+        }
+        else
+        {
+            FatalIOErrorInFunction(pd)
+                << "Unknown particles source " << source << nl
+                << "Valid sources are: (insertion packedBed)"
+                << exit(FatalIOError);
+        }
+    }
+
+    try
+    {
+        system_->setGravity(toDem(g));
+        system_->setTimeStep(timeStep_);
+        system_->checkSetUp();
+    }
+    catch (const dem::Error& err)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "timeStep " << timeStep_ << ": " << err.what()
+            << exit(FatalIOError);
+    }
+
+    nParticles0_ = size();
+    updateDiameters();
+
+    ids_ = system_->ids();
+    oldSlot_ = identity(size());
+    cells_.setSize(size(), -1);
+
+    locate(true);
+
+    Info<< "    " << size() << " particles, all inside the mesh" << nl;
+}
+
+
+Foam::lsfb::demCloud::~demCloud()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::lsfb::demCloud::checkCouplingStep
+(
+    const scalar dtCFD,
+    const dictionary& controlDict
+) const
+{
+    const scalar n = dtCFD/timeStep_;
+    if (n < 1 - 1e-9 || mag(n - std::round(n)) > 1e-9*n)
+    {
+        FatalIOErrorInFunction(controlDict)
+            << "deltaT = " << dtCFD << " s (dt_CFD, the coupling interval)"
+            << " is not an integer multiple of demProperties/timeStep = "
+            << timeStep_ << " s (dt_DEM): ratio " << n
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::lsfb::demCloud::advance(const scalar dtCFD)
+{
+    if (!frozen_)
+    {
+        try
+        {
+            system_->advance(dtCFD);
+        }
+        catch (const dem::Error& err)
+        {
+            FatalErrorInFunction
+                << "DEM advance at t = " << mesh_.time().value() << ": "
+                << err.what() << exit(FatalError);
+        }
+    }
+
+    if (size() != nParticles0_)
+    {
+        FatalErrorInFunction
+            << "Particle count changed from " << nParticles0_ << " to "
+            << size() << " at t = " << mesh_.time().value()
+            << exit(FatalError);
+    }
+
+    // Storage slots may have been re-ordered: map each slot to its slot
+    // before the advance, and carry the cells along
+    const std::vector<std::int64_t>& ids = system_->ids();
+    bool same = (ids == ids_);
+    if (same)
+    {
+        if (oldSlot_.size() != size())
+        {
+            oldSlot_ = identity(size());
+        }
+        else
+        {
+            forAll(oldSlot_, i)
+            {
+                oldSlot_[i] = i;
+            }
+        }
+    }
+    else
+    {
+        std::unordered_map<std::int64_t, label> slotOfId;
+        slotOfId.reserve(ids_.size());
+        for (std::size_t i = 0; i < ids_.size(); ++i)
+        {
+            slotOfId[ids_[i]] = label(i);
+        }
+        labelList newCells(size(), -1);
+        oldSlot_.setSize(size());
+        for (std::size_t i = 0; i < ids.size(); ++i)
+        {
+            const auto it = slotOfId.find(ids[i]);
+            if (it == slotOfId.end())
+            {
+                FatalErrorInFunction
+                    << "Particle id " << ids[i] << " appeared during the DEM"
+                    << " advance" << exit(FatalError);
+            }
+            oldSlot_[i] = it->second;
+            newCells[i] = cells_[it->second];
+        }
+        cells_.transfer(newCells);
+        ids_ = ids;
+    }
+}
+
+
+void Foam::lsfb::demCloud::locate(const bool fatalIO)
+{
+    const std::vector<dem::Vec3>& pos = system_->positions();
+    const std::vector<std::int64_t>& ids = system_->ids();
+    const label n = size();
+
+    if (cells_.size() != n)
+    {
+        cells_.setSize(n, -1);
+    }
+
+    nSnapped_ = 0;
+    label firstSnapped = -1;
+    label lastCell = -1;
+
+    for (label i = 0; i < n; ++i)
+    {
+        const point p(toFoam(pos[i]));
+        // Start from the particle's last cell, else from the previous
+        // particle's (storage is spatially sorted)
+        const label start = (cells_[i] >= 0) ? cells_[i] : lastCell;
+        bool snapped = false;
+        const label c = locateOne(p, start, i, snapped);
+
+        if (c < 0)
+        {
+            if (fatalIO)
+            {
+                FatalIOErrorInFunction(dict_)
+                    << "Particle id " << ids[i] << " at " << p
+                    << " is outside the mesh (bounds " << mesh_.bounds()
+                    << "): check particles/insertion/region or the packed"
+                    << " bed file against the mesh" << exit(FatalIOError);
+            }
+            FatalErrorInFunction
+                << "Particle id " << ids[i] << " at " << p
+                << " left the mesh (bounds " << mesh_.bounds()
+                << ") at t = " << mesh_.time().value()
+                << ": check the DEM walls against the mesh"
+                << exit(FatalError);
+        }
+        if (snapped)
+        {
+            if (firstSnapped < 0)
+            {
+                firstSnapped = i;
+            }
+            ++nSnapped_;
+        }
+        cells_[i] = c;
+        lastCell = c;
+    }
+
+    if (nSnapped_)
+    {
+        WarningInFunction
+            << nSnapped_ << " particle(s) outside every cell but within one"
+            << " diameter of the mesh bounds, attached to the nearest cell;"
+            << " first: id " << ids[firstSnapped] << " at "
+            << toFoam(pos[firstSnapped]) << " -> cell " << cells_[firstSnapped]
+            << endl;
+    }
+
+    ids_ = ids;
+}
+
+
+Foam::scalar Foam::lsfb::demCloud::bedHeight() const
+{
+    const std::vector<dem::Vec3>& pos = system_->positions();
+    if (pos.empty())
+    {
+        return 0;
+    }
+    std::vector<double> z(pos.size());
+    for (std::size_t i = 0; i < pos.size(); ++i)
+    {
+        z[i] = pos[i].z();
+    }
+    const std::size_t k = std::min(z.size() - 1, std::size_t(0.99*z.size()));
+    std::nth_element(z.begin(), z.begin() + k, z.end());
+    return z[k] - bedBase_;
+}
+
+
+void Foam::lsfb::demCloud::write() const
+{
+    const Time& runTime = mesh_.time();
+    const word tName(runTime.timeName());
+    const label n = size();
+
+    const std::vector<dem::Vec3>& pos = system_->positions();
+    const std::vector<dem::Vec3>& vel = system_->velocities();
+    const std::vector<dem::Vec3>& omg = system_->angularVelocities();
+    const std::vector<double>& r = system_->radii();
+    const std::vector<std::int64_t>& ids = system_->ids();
+
+    // 1. OpenFOAM cloud: <time>/lagrangian/demCloud
+    {
+        passiveParticleCloud cloud(mesh_, "demCloud", IDLList<passiveParticle>());
+        for (label i = 0; i < n; ++i)
+        {
+            cloud.addParticle
+            (
+                new passiveParticle(mesh_, toFoam(pos[i]), cells_[i])
+            );
+        }
+
+        IOField<scalar> d(cloud.fieldIOobject("d", IOobject::NO_READ), n);
+        IOField<vector> U(cloud.fieldIOobject("U", IOobject::NO_READ), n);
+        IOField<vector> omega
+        (
+            cloud.fieldIOobject("omega", IOobject::NO_READ), n
+        );
+        IOField<label> origId
+        (
+            cloud.fieldIOobject("origId", IOobject::NO_READ), n
+        );
+        // Cloud order equals slot order (particles appended in order)
+        for (label i = 0; i < n; ++i)
+        {
+            d[i] = 2*r[i];
+            U[i] = toFoam(vel[i]);
+            omega[i] = toFoam(omg[i]);
+            origId[i] = label(ids[i]);
+        }
+        cloud.write();
+        d.write();
+        U.write();
+        omega.write();
+        origId.write();
+    }
+
+    // 2. Exact DEM restart
+    const fileName rst(restartPath(tName));
+    mkDir(rst.path());
+    system_->writeRestart(rst);
+
+    // 3. VTK + pvd
+    const fileName vtkDir(runTime.path()/"VTK");
+    mkDir(vtkDir);
+    system_->writeVtp(vtkDir/("demCloud_" + tName + ".vtp"));
+    writePvd();
+}
+
+
+void Foam::lsfb::demCloud::report(Ostream& os) const
+{
+    const scalar tR = system_->rayleighTime();
+    os  << "DEM: " << size() << " particles, d_mean " << dMean_ << " m, d_max "
+        << dMax_ << " m" << nl
+        << "    dt_DEM " << timeStep_ << " s, Rayleigh time " << tR
+        << " s, dt_DEM/t_R " << timeStep_/tR << nl
+        << "    bed base (floating wall / bottom) z = " << bedBase_ << " m"
+        << (frozen_ ? ", particles FROZEN (no DEM advance)" : "") << nl;
+
+    // S_c/d_p (eq. 39): V_c^(1/3)/d_p over the cells
+    const scalarField& V = mesh_.V();
+    scalar sMin = GREAT, sMax = 0, sSum = 0;
+    forAll(V, c)
+    {
+        const scalar s = Foam::cbrt(V[c])/dMean_;
+        sMin = min(sMin, s);
+        sMax = max(sMax, s);
+        sSum += s;
+    }
+    os  << "    S_c/d_p = V_c^(1/3)/d_p (eq. 39): min " << sMin << " mean "
+        << sSum/max(V.size(), 1) << " max " << sMax << nl;
+}
+
+
+// ************************************************************************* //

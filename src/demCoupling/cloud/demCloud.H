@@ -1,0 +1,257 @@
+/*---------------------------------------------------------------------------*\
+    lsfbDemFoam: unresolved CFD-DEM for liquid-solid fluidized beds
+-------------------------------------------------------------------------------
+Class
+    Foam::lsfb::demCloud
+
+Description
+    The particles: reads constant/demProperties, owns the dem::System
+    (libdem), knows each particle's cell and writes the particles.
+
+    Start-up, in this order of precedence:
+      1. <startTime>/dem/system.restart exists: exact DEM restart written by
+         an earlier run (fluid and particles restart together);
+      2. particles/source packedBed: the dem restart file named by
+         particles/file (written by demPackBed) holds particles, materials
+         and walls;
+      3. particles/source insertion: materials and walls from demProperties,
+         random insertion in a region, then settling (dem::settle) with its
+         own time step, before the CFD-DEM run.
+    The DEM time step is then set to timeStep (dt_DEM) and gravity to
+    constant/g.
+
+    Location: every coupling step each particle's cell is found by walking
+    from its last cell across the face it lies beyond (convex cells); if the
+    walk fails, polyMesh::findCell.  A particle outside every cell but
+    within one diameter of the mesh bounding box (e.g. between a polygonal
+    mesh wall and the round DEM wall) is attached to its nearest cell and
+    counted and reported by id and position; one farther out is a
+    FatalError naming its id and position.  The particle count is checked
+    each step: none is ever dropped.
+
+    Output at write times:
+      <time>/lagrangian/demCloud/  positions (OpenFOAM cloud) + d, U, omega,
+                                   origId: readable by foamToVTK, paraFoam
+      <time>/dem/system.restart    exact binary DEM restart
+      VTK/demCloud_<time>.vtp      VTK PolyData, listed in VTK/demCloud.pvd
+
+    The annotated dictionary is etc/caseDicts/demProperties.
+
+SourceFiles
+    demCloud.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef lsfb_demCloud_H
+#define lsfb_demCloud_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "IOdictionary.H"
+#include "dem/System.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace Foam
+{
+namespace lsfb
+{
+
+class demCloud
+{
+    // Private data
+
+        //- The mesh
+        const fvMesh& mesh_;
+
+        //- constant/demProperties
+        IOdictionary dict_;
+
+        //- The DEM system
+        std::unique_ptr<dem::System> system_;
+
+        //- dt_DEM [s]
+        scalar timeStep_;
+
+        //- Hold the particles fixed (no DEM advance): packed-bed tests
+        bool frozen_;
+
+        //- Number of particles at start-up (conserved)
+        label nParticles0_;
+
+        //- Cell of each storage slot
+        labelList cells_;
+
+        //- Id of each storage slot at the last location
+        std::vector<std::int64_t> ids_;
+
+        //- For each slot, its slot before the last advance
+        labelList oldSlot_;
+
+        //- Height of the upward-facing plane wall the bed rests on [m]
+        scalar bedBase_;
+
+        //- Particles attached to their nearest cell in the last locate()
+        label nSnapped_;
+
+        //- Largest particle diameter [m]
+        scalar dMax_;
+
+        //- Mean particle diameter [m]
+        scalar dMean_;
+
+
+    // Private Member Functions
+
+        //- Build a fresh system from demProperties (insertion)
+        void buildFromDict(const vector& g);
+
+        //- Read materials; returns the material indices by name
+        void readMaterials(const dictionary& dict);
+
+        //- Read pair properties (optional)
+        void readPairs(const dictionary& dict);
+
+        //- Read walls
+        void readWalls(const dictionary& dict);
+
+        //- Insertion and settling
+        void insert(const dictionary& dict);
+
+        //- Walk from cell c towards p; -1 if the walk leaves the mesh
+        label walk(const point& p, label c) const;
+
+        //- Locate one particle; sets snapped if attached to nearest cell
+        label locateOne
+        (
+            const point& p,
+            const label start,
+            const label i,
+            bool& snapped
+        ) const;
+
+        //- Path of the DEM restart file of a time
+        fileName restartPath(const word& timeName) const;
+
+        //- Rewrite VTK/demCloud.pvd from the .vtp files on disk
+        void writePvd() const;
+
+        //- Diameter statistics
+        void updateDiameters();
+
+
+public:
+
+    // Constructors
+
+        //- Read demProperties and set up (or restart) the DEM system
+        demCloud(const fvMesh& mesh, const vector& g);
+
+        //- No copy
+        demCloud(const demCloud&) = delete;
+        void operator=(const demCloud&) = delete;
+
+
+    //- Destructor
+    ~demCloud();
+
+
+    // Member Functions
+
+        //- The DEM system
+        dem::System& system()
+        {
+            return *system_;
+        }
+
+        const dem::System& system() const
+        {
+            return *system_;
+        }
+
+        //- demProperties
+        const IOdictionary& dict() const
+        {
+            return dict_;
+        }
+
+        //- Number of particles
+        label size() const
+        {
+            return label(system_->size());
+        }
+
+        //- dt_DEM [s]
+        scalar timeStep() const
+        {
+            return timeStep_;
+        }
+
+        //- Are the particles held fixed?
+        bool frozen() const
+        {
+            return frozen_;
+        }
+
+        //- Cell of each slot (valid after locate())
+        const labelList& cells() const
+        {
+            return cells_;
+        }
+
+        //- Slot before the last advance, for each slot now
+        const labelList& oldSlot() const
+        {
+            return oldSlot_;
+        }
+
+        //- Particles attached to their nearest cell in the last locate()
+        label nSnapped() const
+        {
+            return nSnapped_;
+        }
+
+        //- Largest and mean particle diameter [m]
+        scalar dMax() const
+        {
+            return dMax_;
+        }
+
+        scalar dMean() const
+        {
+            return dMean_;
+        }
+
+        //- Height of the bed base (floating wall or bottom) [m]
+        scalar bedBase() const
+        {
+            return bedBase_;
+        }
+
+        //- Check that dtCFD is a multiple of dt_DEM; FatalIOError if not
+        void checkCouplingStep(const scalar dtCFD, const dictionary&) const;
+
+        //- Advance the DEM by dtCFD (sub-steps of dt_DEM) and update the
+        //  slot permutation; nothing moves if frozen
+        void advance(const scalar dtCFD);
+
+        //- Locate every particle (walk from the last cell)
+        //  \param fatalIO  report a particle outside the mesh as a
+        //                  FatalIOError of demProperties (start-up)
+        void locate(const bool fatalIO = false);
+
+        //- Bed height: 99th percentile of particle z minus the bed base [m]
+        scalar bedHeight() const;
+
+        //- Write particles (cloud, restart, VTK) for the current time
+        void write() const;
+
+        //- Start-up report (Rayleigh time etc.)
+        void report(Ostream& os) const;
+};
+
+} // End namespace lsfb
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,522 @@
+/*---------------------------------------------------------------------------*\
+    lsfbDemFoam: unresolved CFD-DEM for liquid-solid fluidized beds
+\*---------------------------------------------------------------------------*/
+
+#include "demCoupling.H"
+#include "dragModel.H"
+#include "liftModel.H"
+#include "fvc.H"
+#include "calculatedFvPatchFields.H"
+#include "zeroGradientFvPatchFields.H"
+#include "mathematicalConstants.H"
+
+#include <chrono>
+
+namespace
+{
+
+inline Foam::vector toFoam(const dem::Vec3& v)
+{
+    return Foam::vector(v.x(), v.y(), v.z());
+}
+
+inline dem::Vec3 toDem(const Foam::vector& v)
+{
+    return dem::Vec3(v.x(), v.y(), v.z());
+}
+
+inline double seconds
+(
+    const std::chrono::steady_clock::time_point& a,
+    const std::chrono::steady_clock::time_point& b
+)
+{
+    return std::chrono::duration<double>(b - a).count();
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::lsfb::demCoupling::readForces(const dictionary& dict)
+{
+    for (const entry& e : dict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry " << e.keyword() << " of forces must be a"
+                << " sub-dictionary" << exit(FatalIOError);
+        }
+        const word key(e.keyword());
+        const dictionary& fd = e.dict();
+
+        if (key == "drag")
+        {
+            forces_.append(dragModel::New(fd).ptr());
+        }
+        else if (key == "lift")
+        {
+            forces_.append(liftModel::New(fd).ptr());
+        }
+        else
+        {
+            forces_.append(particleForce::New(key, fd).ptr());
+        }
+
+        const particleForce& f = forces_.last();
+        needGradP_ = needGradP_ || f.needsGradP();
+        needVorticity_ = needVorticity_ || f.needsVorticity();
+        needDivTau_ = needDivTau_ || f.needsDivTau();
+        needDUDt_ = needDUDt_ || f.needsDUDt();
+    }
+
+    bool hasDrag = false;
+    for (const particleForce& f : forces_)
+    {
+        hasDrag = hasDrag || isA<dragModel>(f);
+    }
+    if (!hasDrag)
+    {
+        FatalIOErrorInFunction(dict)
+            << "No 'drag' entry in forces: a fluidized bed needs a drag law"
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::lsfb::demCoupling::updateVoidFraction()
+{
+    const dem::System& sys = cloud_.system();
+    const std::vector<dem::Vec3>& pos = sys.positions();
+    const std::vector<double>& r = sys.radii();
+    const label n = cloud_.size();
+
+    List<vector> positions(n);
+    List<scalar> volumes(n);
+    for (label i = 0; i < n; ++i)
+    {
+        positions[i] = toFoam(pos[i]);
+        volumes[i] = constant::mathematical::pi/6*8*r[i]*r[i]*r[i];
+    }
+
+    voidFractionModel_->compute(cloud_.cells(), positions, volumes, eps_);
+    eps_.correctBoundaryConditions();
+    smoothing_->smooth(eps_);
+
+    if (bounded_)
+    {
+        eps_.primitiveFieldRef() =
+            max(min(eps_.primitiveField(), epsMax_), epsMin_);
+        eps_.correctBoundaryConditions();
+    }
+
+    const scalar eMin = gMin(eps_.primitiveField());
+    if (eMin <= 0)
+    {
+        FatalErrorInFunction
+            << "Void fraction " << eMin << " <= 0 at t = "
+            << mesh_.time().value() << ": cells smaller than the particles"
+            << " need smoothing (voidFraction/smoothing) or bounding"
+            << " (voidFraction/bounded)" << exit(FatalError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::lsfb::demCoupling::demCoupling
+(
+    const fvMesh& mesh,
+    const scalar rho,
+    const dimensionedScalar& nu,
+    const vector& g
+)
+:
+    mesh_(mesh),
+    dict_
+    (
+        IOobject
+        (
+            "couplingProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    model_(vansModel::A),
+    ddtVoidFraction_(dict_.getOrDefault<bool>("ddtVoidFraction", true)),
+    twoWay_(true),
+    rho_(rho),
+    nu_(nu),
+    g_(g),
+    cloud_(mesh, g),
+    voidFractionModel_(),
+    smoothing_(),
+    bounded_(false),
+    epsMin_(0),
+    epsMax_(1),
+    forces_(),
+    needGradP_(false),
+    needVorticity_(false),
+    needDivTau_(false),
+    needDUDt_(false),
+    eps_
+    (
+        IOobject
+        (
+            "voidFraction",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedScalar("one", dimless, scalar(1)),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    Ksp_
+    (
+        IOobject
+        (
+            "Ksp",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedScalar("zero", dimless/dimTime, scalar(0)),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    Fexp_
+    (
+        IOobject
+        (
+            "Fexp",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedVector("zero", dimAcceleration, Zero),
+        calculatedFvPatchVectorField::typeName
+    ),
+    Fpf_
+    (
+        IOobject
+        (
+            "Fpf",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedVector("zero", dimForce/dimVolume, Zero),
+        zeroGradientFvPatchVectorField::typeName
+    ),
+    wallDEM_(0),
+    wallCoupling_(0)
+{
+    if (Pstream::parRun())
+    {
+        FatalErrorInFunction
+            << "lsfbDemFoam runs serial only in this version: the DEM"
+            << " domain decomposition is not implemented yet"
+            << exit(FatalError);
+    }
+
+    // VANS model
+    {
+        const word m(dict_.get<word>("vansModel"));
+        if (m == "A")
+        {
+            model_ = vansModel::A;
+        }
+        else if (m == "B")
+        {
+            model_ = vansModel::B;
+        }
+        else
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Unknown vansModel " << m << nl
+                << "Valid vansModel entries are: (A B)"
+                << exit(FatalIOError);
+        }
+    }
+
+    // Coupling
+    {
+        const word c(dict_.getOrDefault<word>("coupling", "twoWay"));
+        if (c == "twoWay")
+        {
+            twoWay_ = true;
+        }
+        else if (c == "oneWay")
+        {
+            twoWay_ = false;
+        }
+        else
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Unknown coupling " << c << nl
+                << "Valid coupling entries are: (oneWay twoWay)"
+                << exit(FatalIOError);
+        }
+    }
+
+    // Void fraction
+    {
+        const dictionary& vd = dict_.subDict("voidFraction");
+        voidFractionModel_ = voidFractionModel::New(vd);
+        smoothing_ = smoothingModel::New(vd.subDict("smoothing"));
+        bounded_ = vd.get<bool>("bounded");
+        if (bounded_)
+        {
+            epsMin_ = vd.get<scalar>("minimum");
+            epsMax_ = vd.getOrDefault<scalar>("maximum", 1);
+            if (epsMin_ <= 0 || epsMin_ >= epsMax_ || epsMax_ > 1)
+            {
+                FatalIOErrorInFunction(vd)
+                    << "Need 0 < minimum < maximum <= 1, got minimum "
+                    << epsMin_ << " maximum " << epsMax_
+                    << exit(FatalIOError);
+            }
+        }
+    }
+
+    readForces(dict_.subDict("forces"));
+
+    const label n = cloud_.size();
+    const std::vector<dem::Vec3>& vel = cloud_.system().velocities();
+    vOld_.setSize(n);
+    for (label i = 0; i < n; ++i)
+    {
+        vOld_[i] = toFoam(vel[i]);
+    }
+
+    updateVoidFraction();
+    eps_.oldTime();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::lsfb::demCoupling::evolve
+(
+    const volVectorField& U,
+    const volScalarField& p
+)
+{
+    using clock = std::chrono::steady_clock;
+    const auto t0 = clock::now();
+
+    const scalar dt = mesh_.time().deltaTValue();
+
+    // 1. Fluid data: only the fields the active forces need
+    fluidData fluid;
+    fluid.rho = rho_;
+    fluid.mu = rho_*nu_.value();
+    fluid.g = g_;
+    fluid.deltaT = dt;
+    fluid.U = &U;
+    fluid.eps = &eps_;
+
+    tmp<volVectorField> gradP, vorticity, divTau, DUDt;
+    if (needGradP_)
+    {
+        gradP = fvc::grad(p);
+        fluid.gradP = &gradP();
+    }
+    if (needVorticity_)
+    {
+        vorticity = fvc::curl(U);
+        fluid.vorticity = &vorticity();
+    }
+    if (needDivTau_)
+    {
+        divTau =
+            fvc::laplacian(nu_, U) + fvc::div(nu_*dev2(T(fvc::grad(U))));
+        fluid.divTau = &divTau();
+    }
+    if (needDUDt_)
+    {
+        DUDt = fvc::ddt(U) + (U & fvc::grad(U));
+        fluid.DUDt = &DUDt();
+    }
+
+    // 2. Forces on the particles
+    dem::System& sys = cloud_.system();
+    const label n = cloud_.size();
+    const labelList& cells = cloud_.cells();
+    const std::vector<dem::Vec3>& vel = sys.velocities();
+    const std::vector<dem::Vec3>& omg = sys.angularVelocities();
+    const std::vector<double>& r = sys.radii();
+    const std::vector<double>& m = sys.masses();
+
+    std::vector<dem::Vec3>& Fext = sys.externalForces();
+    std::vector<dem::Vec3>& Text = sys.externalTorques();
+    std::vector<double>& beta = sys.dragCoefficients();
+    std::vector<dem::Vec3>& uf = sys.fluidVelocities();
+    Fext.resize(n);
+    Text.resize(n);
+    beta.resize(n);
+    uf.resize(n);
+
+    SuFluid_.setSize(n);
+    SpFluid_.setSize(n);
+    SuAll_.setSize(n);
+    SpAll_.setSize(n);
+    forceCell_ = cells;
+
+    const scalarField& epsI = eps_.primitiveField();
+    const vectorField& UI = U.primitiveField();
+    const scalar mu = fluid.mu;
+
+    for (label i = 0; i < n; ++i)
+    {
+        particleState ps;
+        ps.index = i;
+        ps.celli = cells[i];
+        ps.d = 2*r[i];
+        ps.Vp = constant::mathematical::pi/6*ps.d*ps.d*ps.d;
+        ps.mass = m[i];
+        ps.v = toFoam(vel[i]);
+        ps.omega = toFoam(omg[i]);
+        ps.vOld = vOld_[i];
+        ps.Uf = UI[ps.celli];
+        ps.eps = epsI[ps.celli];
+        ps.Ur = ps.Uf - ps.v;
+        ps.magUr = mag(ps.Ur);
+        ps.Re = ps.eps*rho_*ps.magUr*ps.d/mu;
+
+        forceSuSp total, toFluid;
+        for (const particleForce& f : forces_)
+        {
+            const forceSuSp fs(f.calc(ps, fluid));
+            total += fs;
+            if (twoWay_ && f.entersFluid(model_))
+            {
+                toFluid += fs;
+            }
+        }
+
+        Fext[i] = toDem(total.Su);
+        Text[i] = dem::Vec3::Zero();
+        beta[i] = total.Sp;
+        uf[i] = toDem(ps.Uf);
+
+        SuFluid_[i] = toFluid.Su;
+        SpFluid_[i] = toFluid.Sp;
+        SuAll_[i] = total.Su;
+        SpAll_[i] = total.Sp;
+    }
+
+    const auto t1 = clock::now();
+
+    // 3. DEM sub-steps
+    cloud_.advance(dt);
+
+    const auto t2 = clock::now();
+
+    // 4. Relocate, void fraction at the new positions
+    cloud_.locate();
+    updateVoidFraction();
+
+    // 5. Particle -> fluid momentum source, in the cell where each force
+    //    was evaluated, with the particle velocity at the end of the step
+    scalarField& K = Ksp_.primitiveFieldRef();
+    vectorField& F = Fexp_.primitiveFieldRef();
+    vectorField& Fpf = Fpf_.primitiveFieldRef();
+    K = 0;
+    F = Zero;
+    Fpf = Zero;
+
+    const labelList& oldSlot = cloud_.oldSlot();
+    const std::vector<dem::Vec3>& vNew = sys.velocities();
+    vOld_.setSize(n);
+
+    for (label i = 0; i < n; ++i)
+    {
+        const label j = oldSlot[i];
+        const label c = forceCell_[j];
+        const vector v(toFoam(vNew[i]));
+
+        K[c] += SpFluid_[j];
+        F[c] += SpFluid_[j]*v - SuFluid_[j];
+        Fpf[c] += SuAll_[j] + SpAll_[j]*(UI[c] - v);
+        vOld_[i] = v;
+    }
+
+    const scalarField& V = mesh_.V();
+    K /= rho_*V;
+    F /= rho_*V;
+    Fpf /= V;
+    Ksp_.correctBoundaryConditions();
+    Fpf_.correctBoundaryConditions();
+
+    const auto t3 = clock::now();
+
+    wallDEM_ = seconds(t1, t2);
+    wallCoupling_ = seconds(t0, t1) + seconds(t2, t3);
+}
+
+
+void Foam::lsfb::demCoupling::report(Ostream& os) const
+{
+    os  << nl << "Coupling (" << dict_.objectPath() << "):" << nl
+        << "    VANS model " << (model_ == vansModel::A ? "A" : "B")
+        << (model_ == vansModel::A
+            ? " (-eps grad p + eps div tau - F_A, eqs. 12-13)"
+            : " (-grad p + div tau - F_B, eqs. 14-15)") << nl
+        << "    coupling " << (twoWay_ ? "twoWay" : "oneWay") << nl
+        << "    d(eps)/dt in continuity: "
+        << (ddtVoidFraction_ ? "on" : "off") << nl
+        << "    void fraction: " << voidFractionModel_->type()
+        << ", smoothing: ";
+    smoothing_->writeCoeffs(os);
+    os  << nl << "    bounded: ";
+    if (bounded_)
+    {
+        os  << "[" << epsMin_ << ", " << epsMax_ << "]";
+    }
+    else
+    {
+        os  << "no";
+    }
+    os  << nl << "    active forces (" << forces_.size() << "):" << nl;
+    for (const particleForce& f : forces_)
+    {
+        os  << "        " << f.modelName() << ": ";
+        f.writeCoeffs(os);
+        os  << "; into fluid: "
+            << (twoWay_ && f.entersFluid(model_) ? "yes" : "no") << nl;
+    }
+    os  << "    fields computed for the forces: grad(p) "
+        << (needGradP_ ? "yes" : "no (not computed)")
+        << ", vorticity " << (needVorticity_ ? "yes" : "no (not computed)")
+        << ", div(tau) " << (needDivTau_ ? "yes" : "no (not computed)")
+        << ", DU/Dt " << (needDUDt_ ? "yes" : "no (not computed)") << nl
+        << "    fluid: rho " << rho_ << " kg/m3, nu " << nu_.value()
+        << " m2/s, mu " << rho_*nu_.value() << " Pa s; g " << g_ << nl;
+    cloud_.report(os);
+
+    const scalar eMin = gMin(eps_.primitiveField());
+    const scalar eMax = gMax(eps_.primitiveField());
+    os  << "    void fraction at start: min " << eMin << " max " << eMax
+        << nl << endl;
+}
+
+
+void Foam::lsfb::demCoupling::write() const
+{
+    cloud_.write();
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,229 @@
+/*---------------------------------------------------------------------------*\
+    lsfbDemFoam: unresolved CFD-DEM for liquid-solid fluidized beds
+-------------------------------------------------------------------------------
+Class
+    Foam::lsfb::demCoupling
+
+Description
+    The coupling layer as the solver sees it: reads
+    constant/couplingProperties, owns the particles (demCloud), the
+    void-fraction scheme, the smoothing and the active forces, and does one
+    coupling step (DESIGN.md, "Data flow"):
+
+      1. forces on each particle from the fluid of its cell (only the listed
+         models are built; only the fields they need are computed);
+      2. DEM advance(dt_CFD): the explicit part as the external force, the
+         implicit coefficient as the DEM's implicit drag;
+      3. relocation, void fraction (PCM ...), smoothing (eq. 40), bounding;
+      4. the particle -> fluid momentum source for VANS model A or B,
+         split into an implicit coefficient Ksp [1/s] and an explicit part
+         Fexp [m/s2] (both kinematic: divided by rho_f):
+
+             fluid source = -Ksp U + Fexp
+             Ksp  = sum Sp/(rho V),   Fexp = sum(-Su + Sp v)/(rho V)
+
+         over the forces whose reaction enters that model (eqs. 13, 15).
+
+    Pressure: p is kinematic and excludes the hydrostatic part (see
+    vansModel.H); there is no gravity in the fluid momentum equation and
+    the buoyancy force acts on the particles only.
+
+    The annotated dictionary is etc/caseDicts/couplingProperties.
+
+SourceFiles
+    demCoupling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef lsfb_demCoupling_H
+#define lsfb_demCoupling_H
+
+#include "demCloud.H"
+#include "vansModel.H"
+#include "particleForce.H"
+#include "voidFractionModel.H"
+#include "smoothingModel.H"
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "PtrList.H"
+
+namespace Foam
+{
+namespace lsfb
+{
+
+class demCoupling
+{
+    // Private data
+
+        //- The mesh
+        const fvMesh& mesh_;
+
+        //- constant/couplingProperties
+        IOdictionary dict_;
+
+        //- VANS model A or B
+        vansModel model_;
+
+        //- d(eps)/dt in the continuity equation
+        bool ddtVoidFraction_;
+
+        //- Two-way coupling (false: the fluid does not feel the particles)
+        bool twoWay_;
+
+        //- Fluid density [kg/m3]
+        scalar rho_;
+
+        //- Kinematic viscosity [m2/s]
+        dimensionedScalar nu_;
+
+        //- Gravity [m/s2]
+        vector g_;
+
+        //- The particles
+        demCloud cloud_;
+
+        //- Void-fraction scheme
+        autoPtr<voidFractionModel> voidFractionModel_;
+
+        //- Smoothing
+        autoPtr<smoothingModel> smoothing_;
+
+        //- Bound the void fraction?
+        bool bounded_;
+
+        //- Bounds (if bounded)
+        scalar epsMin_;
+        scalar epsMax_;
+
+        //- The active forces
+        PtrList<particleForce> forces_;
+
+        //- Which optional fields are needed
+        bool needGradP_;
+        bool needVorticity_;
+        bool needDivTau_;
+        bool needDUDt_;
+
+        //- Void fraction (smoothed, bounded)
+        volScalarField eps_;
+
+        //- Implicit momentum coefficient [1/s]
+        volScalarField Ksp_;
+
+        //- Explicit momentum source [m/s2]; zero on every patch so that
+        //  its face flux is zero there
+        volVectorField Fexp_;
+
+        //- Force of the fluid on the particles per unit volume [N/m3]
+        volVectorField Fpf_;
+
+        //- Particle velocity at the last coupling step (virtual mass)
+        List<vector> vOld_;
+
+        //- Per-particle results of the force step (by slot before advance)
+        List<vector> SuFluid_;
+        List<scalar> SpFluid_;
+        List<vector> SuAll_;
+        List<scalar> SpAll_;
+        labelList forceCell_;
+
+        //- Wall time of the last step [s]
+        scalar wallDEM_;
+        scalar wallCoupling_;
+
+
+    // Private Member Functions
+
+        //- Void fraction from the current particle cells
+        void updateVoidFraction();
+
+        //- Read the forces dictionary
+        void readForces(const dictionary& dict);
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the mesh and fluid properties
+        demCoupling
+        (
+            const fvMesh& mesh,
+            const scalar rho,
+            const dimensionedScalar& nu,
+            const vector& g
+        );
+
+        demCoupling(const demCoupling&) = delete;
+        void operator=(const demCoupling&) = delete;
+
+
+    // Member Functions
+
+        //- The particles
+        demCloud& cloud()
+        {
+            return cloud_;
+        }
+
+        const demCloud& cloud() const
+        {
+            return cloud_;
+        }
+
+        //- VANS model
+        vansModel model() const
+        {
+            return model_;
+        }
+
+        //- Is d(eps)/dt in the continuity equation?
+        bool ddtVoidFraction() const
+        {
+            return ddtVoidFraction_;
+        }
+
+        //- Void fraction
+        const volScalarField& voidFraction() const
+        {
+            return eps_;
+        }
+
+        //- Implicit coefficient [1/s]
+        const volScalarField& Ksp() const
+        {
+            return Ksp_;
+        }
+
+        //- Explicit source [m/s2]
+        const volVectorField& Fexp() const
+        {
+            return Fexp_;
+        }
+
+        //- One coupling step: forces, DEM advance, void fraction, sources
+        void evolve(const volVectorField& U, const volScalarField& p);
+
+        //- Wall time of the last step's DEM advance and coupling [s]
+        scalar wallDEM() const
+        {
+            return wallDEM_;
+        }
+
+        scalar wallCoupling() const
+        {
+            return wallCoupling_;
+        }
+
+        //- Start-up report: models, coefficients, fields computed
+        void report(Ostream& os) const;
+
+        //- Write the particles (the fields are written by the registry)
+        void write() const;
+};
+
+} // End namespace lsfb
+} // End namespace Foam
+
+#endif
