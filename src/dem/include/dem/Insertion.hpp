@@ -5,9 +5,9 @@
  */
 #pragma once
 
-#include "dem/System.hpp"
-
 #include <cstdint>
+
+#include "dem/System.hpp"
 
 namespace dem {
 
@@ -27,9 +27,8 @@ struct BoxRegion {
 std::size_t insertParticles(System& system, const CylinderRegion& region, std::size_t n,
                             double radius, int material, std::uint64_t seed,
                             const Vec3& velocity = Vec3::Zero());
-std::size_t insertParticles(System& system, const BoxRegion& region, std::size_t n,
-                            double radius, int material, std::uint64_t seed,
-                            const Vec3& velocity = Vec3::Zero());
+std::size_t insertParticles(System& system, const BoxRegion& region, std::size_t n, double radius,
+                            int material, std::uint64_t seed, const Vec3& velocity = Vec3::Zero());
 
 /// Settle criteria for settle().
 struct SettleOptions {

@@ -16,7 +16,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -64,12 +63,12 @@ struct Settings {
 
 /// Read-only per-step statistics.
 struct Stats {
-  std::uint64_t steps = 0;          ///< sub-steps done since construction/restart
-  double time = 0.0;                ///< simulated DEM time, s
+  std::uint64_t steps = 0;  ///< sub-steps done since construction/restart
+  double time = 0.0;        ///< simulated DEM time, s
   std::uint64_t neighbourRebuilds = 0;
-  std::size_t contacts = 0;         ///< particle-particle contacts now
-  std::size_t wallContacts = 0;     ///< particle-wall contacts now
-  double maxOverlapRatio = 0.0;     ///< max overlap / diameter in the last step
+  std::size_t contacts = 0;      ///< particle-particle contacts now
+  std::size_t wallContacts = 0;  ///< particle-wall contacts now
+  double maxOverlapRatio = 0.0;  ///< max overlap / diameter in the last step
 };
 
 class SystemImpl;
@@ -89,10 +88,15 @@ class System {
   System& operator=(const System&) = delete;
 
   // ---- set-up ---------------------------------------------------------------
-  /// @return material index; throws on non-positive Y, density, nu out of (-1, 0.5), e out of (0, 1]
+  /// @return material index; throws on non-positive Y, density, nu out of (-1, 0.5), e out of (0,
+  /// 1]
   int addMaterial(const Material& m);
   /// @return index of the material with this name; throws Error listing the known names
   int materialIndex(const std::string& name) const;
+  /// Number of materials added.
+  int materialCount() const;
+  /// The material with index k; throws Error on an unknown index.
+  const Material& material(int k) const;
   /// Override the restitution/friction used between materials a and b.
   void setPairProperties(int a, int b, double restitution, double slidingFriction,
                          double rollingFriction);
@@ -100,20 +104,19 @@ class System {
   /// Infinite plane (or bounded to |in-plane offset from point| <= halfExtent
   /// when halfExtent > 0); particles live on the side the normal points to.
   /// @return wall index
-  int addPlaneWall(const Vec3& point, const Vec3& normal, int material,
-                   double halfExtent = 0.0, const std::string& name = "plane");
+  int addPlaneWall(const Vec3& point, const Vec3& normal, int material, double halfExtent = 0.0,
+                   const std::string& name = "plane");
   /// Inside of a finite vertical (z-axis) cylinder of the given radius
   /// centred on (cx, cy), from zMin to zMax (the side wall only; add planes
   /// for bottom and top).
-  int addCylinderWall(double cx, double cy, double radius, double zMin, double zMax,
-                      int material, const std::string& name = "cylinder");
+  int addCylinderWall(double cx, double cy, double radius, double zMin, double zMax, int material,
+                      const std::string& name = "cylinder");
   /// Triangulated surface from an ASCII or binary STL file.
   int addStlWall(const std::string& path, int material, const std::string& name = "stl");
 
   /// Add one particle; throws Error on radius <= 0 or unknown material.
   /// @return its stable id
-  std::int64_t addParticle(const Vec3& position, const Vec3& velocity, double radius,
-                           int material);
+  std::int64_t addParticle(const Vec3& position, const Vec3& velocity, double radius, int material);
 
   /// Throws Error if a particle overlaps a wall by more than its radius or
   /// lies outside every wall-bounded region, or if dt is unsafe. Called by
@@ -125,7 +128,7 @@ class System {
   const std::vector<Vec3>& positions() const;
   const std::vector<Vec3>& velocities() const;
   const std::vector<Vec3>& angularVelocities() const;
-  const std::vector<Vec3>& forces() const;   ///< total force of the last sub-step
+  const std::vector<Vec3>& forces() const;  ///< total force of the last sub-step
   const std::vector<double>& radii() const;
   const std::vector<double>& masses() const;
   const std::vector<std::int64_t>& ids() const;
@@ -141,6 +144,15 @@ class System {
   /// update, so a large beta stays stable. beta = 0 switches it off.
   std::vector<double>& dragCoefficients();
   std::vector<Vec3>& fluidVelocities();
+  /// Mean implicit drag force beta (u - v) actually applied to each particle over the last
+  /// advance() (N): its impulse is m dv minus the impulse of all other forces, so the fluid
+  /// side can take exactly the opposite momentum. Zero where beta = 0.
+  const std::vector<Vec3>& dragForces() const;
+
+  // ---- direct edits (initial conditions, tests) -------------------------------
+  /// Writable velocities / angular velocities (e.g. to start a particle rolling).
+  std::vector<Vec3>& mutableVelocities();
+  std::vector<Vec3>& mutableAngularVelocities();
 
   // ---- time stepping ---------------------------------------------------------
   /// Run round(dtOuter/dt) sub-steps; throws Error if dtOuter is not an
@@ -156,13 +168,19 @@ class System {
   void setGravity(const Vec3& g);
   /// Smallest Rayleigh time over the particles, s.
   double rayleighTime() const;
+  /// Largest dt accepted: Settings::rayleighFraction * rayleighTime().
+  double maxSafeTimeStep() const;
+  /// OpenMP threads used.
+  int threads() const;
+  /// Number of walls added.
+  int wallCount() const;
   const Stats& stats() const;
   const Settings& settings() const;
 
   // ---- energies (tests, logs) --------------------------------------------------
-  double kineticEnergy() const;         ///< translational + rotational
+  double kineticEnergy() const;  ///< translational + rotational
   double potentialEnergyGravity() const;
-  double elasticEnergy() const;         ///< stored in the normal springs
+  double elasticEnergy() const;  ///< stored in the normal springs
 
   // ---- I/O -------------------------------------------------------------------
   /// Exact binary restart: a restarted run continues bit-identically.

@@ -1,0 +1,185 @@
+/**
+ * @file FineSearch.cpp
+ * @brief Fine search: the Verlet neighbour list (half list, pairs i < j within r_i + r_j + skin)
+ *        built from the cell lists, the wall near-lists, the transfer of the tangential
+ *        histories onto the new list, and the partition of the rows among the threads.
+ *
+ * The list is rebuilt only when some particle has moved more than half the skin since the last
+ * build (Integrator.cpp), so every pair that can touch before the next build is in the list.
+ */
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "CellGrid.hpp"
+#include "SystemImpl.hpp"
+
+namespace dem {
+
+void SystemImpl::rebuildNeighbours() {
+  const int n = int(size());
+  double rmax = 0;
+  for (double ri : r) rmax = std::max(rmax, ri);
+  skin = settings.skinFraction * 2 * rmax;
+  const double cellSize = std::max(2 * rmax + skin, 1e-300);
+
+  // --- optional re-ordering along the cells (memory locality) -------------------------------
+  std::vector<int> newToOld(n);
+  std::iota(newToOld.begin(), newToOld.end(), 0);
+  const bool reorder =
+      settings.reorderEvery > 0 && rebuildsSinceReorder % std::uint64_t(settings.reorderEvery) == 0;
+  if (reorder && n > 1) {
+    newToOld = cellOrder(cellSize);
+    permute(newToOld);
+  }
+  ++rebuildsSinceReorder;
+
+  // --- keep the old list for the history transfer -------------------------------------------
+  std::vector<int> oldStart, oldJ;
+  std::vector<Vec3> oldHist;
+  oldStart.swap(nbrStart);
+  oldJ.swap(nbrJ);
+  oldHist.swap(nbrHist);
+  const int oldN = oldStart.empty() ? 0 : int(oldStart.size()) - 1;
+
+  // --- cell lists ----------------------------------------------------------------------------
+  CellGrid g;
+  g.build(x, cellSize);
+  const int nx = g.nc[0], ny = g.nc[1], nz = g.nc[2];
+
+  auto forCandidates = [&](int i, auto&& fn) {
+    const Vec3& xi = x[i];
+    const int cx = g.coord(xi[0], 0), cy = g.coord(xi[1], 1), cz = g.coord(xi[2], 2);
+    for (int kz = std::max(cz - 1, 0); kz <= std::min(cz + 1, nz - 1); ++kz)
+      for (int ky = std::max(cy - 1, 0); ky <= std::min(cy + 1, ny - 1); ++ky)
+        for (int kx = std::max(cx - 1, 0); kx <= std::min(cx + 1, nx - 1); ++kx) {
+          const int c = (kz * ny + ky) * nx + kx;
+          for (int q = g.start[c]; q < g.start[c + 1]; ++q) {
+            const int j = g.items[q];
+            if (j <= i) continue;
+            const double cut = r[i] + r[j] + skin;
+            if ((x[j] - xi).squaredNorm() < cut * cut) fn(j);
+          }
+        }
+  };
+
+  // --- count, offsets, fill (two passes keep the list compact and the build parallel) -------
+  std::vector<int> count(n + 1, 0);
+#pragma omp parallel for schedule(static) num_threads(nThreads)
+  for (int i = 0; i < n; ++i) {
+    int c = 0;
+    forCandidates(i, [&](int) { ++c; });
+    count[i + 1] = c;
+  }
+  nbrStart.assign(n + 1, 0);
+  for (int i = 0; i < n; ++i) nbrStart[i + 1] = nbrStart[i] + count[i + 1];
+  nbrJ.assign(nbrStart[n], 0);
+  nbrHist.assign(nbrStart[n], Vec3::Zero());
+#pragma omp parallel for schedule(static) num_threads(nThreads)
+  for (int i = 0; i < n; ++i) {
+    int k = nbrStart[i];
+    forCandidates(i, [&](int j) { nbrJ[k++] = j; });
+    std::sort(nbrJ.begin() + nbrStart[i], nbrJ.begin() + nbrStart[i + 1]);
+    // history transfer: the pair (i, j) was (oi, oj) in the old list, stored in row min(oi, oj)
+    for (int k2 = nbrStart[i]; k2 < nbrStart[i + 1]; ++k2) {
+      const int oi = newToOld[i], oj = newToOld[nbrJ[k2]];
+      if (oi >= oldN || oj >= oldN) continue;
+      const int a = std::min(oi, oj), b = std::max(oi, oj);
+      for (int q = oldStart[a]; q < oldStart[a + 1]; ++q)
+        if (oldJ[q] == b) {
+          // the stored overlap is that of the row particle relative to its partner
+          nbrHist[k2] = (a == oi) ? oldHist[q] : Vec3(-oldHist[q]);
+          break;
+        }
+    }
+  }
+
+  xRef = x;
+  buildWallNearLists();
+  partitionRows();
+  listValid = true;
+  ++stats.neighbourRebuilds;
+}
+
+void SystemImpl::partitionRows() {
+  const int n = int(size());
+  rowBegin.assign(nThreads + 1, n);
+  rowBegin[0] = 0;
+  const double total = double(nbrStart[n]) + 2.0 * n;
+  int row = 0;
+  for (int tt = 1; tt < nThreads; ++tt) {
+    const double target = total * tt / nThreads;
+    while (row < n && double(nbrStart[row]) + 2.0 * row < target) ++row;
+    rowBegin[tt] = row;
+  }
+}
+
+void SystemImpl::buildWallNearLists() {
+  const int n = int(size());
+  for (auto& wl : walls) {
+    wl.near.clear();
+    wl.nearTriStart.clear();
+    wl.nearTri.clear();
+    if (wl.type == WallType::Stl) {
+      double rmax = 0;
+      for (double ri : r) rmax = std::max(rmax, ri);
+      if (wl.mesh.bin <= 0) wl.mesh.buildBins(2 * rmax + skin);
+      wl.nearTriStart.push_back(0);
+    }
+    for (int i = 0; i < n; ++i) {
+      const double reach = r[i] + skin;
+      const Vec3& p = x[i];
+      switch (wl.type) {
+        case WallType::Plane: {
+          const Vec3 d = p - wl.point;
+          const double s = d.dot(wl.normal);
+          if (s >= reach) break;
+          if (wl.halfExtent > 0 && (d - s * wl.normal).norm() > wl.halfExtent + reach) break;
+          wl.near.push_back(i);
+          break;
+        }
+        case WallType::Cylinder: {
+          if (p[2] < wl.zMin - reach || p[2] > wl.zMax + reach) break;
+          const double rho = std::hypot(p[0] - wl.cx, p[1] - wl.cy);
+          if (wl.radius - rho >= reach) break;
+          wl.near.push_back(i);
+          break;
+        }
+        case WallType::Stl: {
+          const TriMesh& M = wl.mesh;
+          if ((p.array() < (M.lo.array() - reach)).any() ||
+              (p.array() > (M.hi.array() + reach)).any())
+            break;
+          int b[3];
+          for (int d = 0; d < 3; ++d)
+            b[d] = std::min(std::max(int(std::floor((p[d] - M.lo[d]) / M.bin)), 0), M.nb[d] - 1);
+          const std::size_t before = wl.nearTri.size();
+          for (int kz = std::max(b[2] - 1, 0); kz <= std::min(b[2] + 1, M.nb[2] - 1); ++kz)
+            for (int ky = std::max(b[1] - 1, 0); ky <= std::min(b[1] + 1, M.nb[1] - 1); ++ky)
+              for (int kx = std::max(b[0] - 1, 0); kx <= std::min(b[0] + 1, M.nb[0] - 1); ++kx) {
+                const int c = (kz * M.nb[1] + ky) * M.nb[0] + kx;
+                for (int q = M.binStart[c]; q < M.binStart[c + 1]; ++q) {
+                  const int tr = M.binTri[q];
+                  const auto& T = M.tri[tr];
+                  if ((closestPointOnTriangle(p, T[0], T[1], T[2]) - p).norm() < reach)
+                    wl.nearTri.push_back(tr);
+                }
+              }
+          // a triangle may sit in several bins: keep each once, in a fixed order
+          std::sort(wl.nearTri.begin() + before, wl.nearTri.end());
+          wl.nearTri.erase(std::unique(wl.nearTri.begin() + before, wl.nearTri.end()),
+                           wl.nearTri.end());
+          if (wl.nearTri.size() > before) {
+            wl.near.push_back(i);
+            wl.nearTriStart.push_back(int(wl.nearTri.size()));
+          }
+          break;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace dem

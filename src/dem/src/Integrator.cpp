@@ -1,0 +1,144 @@
+/**
+ * @file Integrator.cpp
+ * @brief Time integration: velocity Verlet for translation and rotation (paper eqs. 2-3) with
+ *        gravity, the caller's external force/torque and an implicit drag beta (u - v).
+ *
+ * One sub-step of dt:
+ *   1. half kick  v += phi (F/m + b (u - v)),  w += dt/2 T/I     (b = beta/m)
+ *   2. drift      x += dt v; forces reset to m g + F_ext, T_ext
+ *   3. neighbour list rebuilt if some particle moved more than skin/2 since the last build
+ *   4. contact forces (pairs, walls) at the new positions with the half-step velocities
+ *   5. half kick as in 1.
+ * The drag is integrated exactly over each half step for a constant other force F:
+ *   v(h) = v_inf + (v - v_inf) exp(-b h),  v_inf = u + F/beta,  i.e.  phi = (1 - exp(-b h))/b,
+ * so a particle with only drag relaxes to u by the analytical exponential law and the update is
+ * unconditionally stable (L-stable) for any beta dt / m; beta = 0 gives phi = h, plain Verlet.
+ */
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "SystemImpl.hpp"
+
+namespace dem {
+
+double SystemImpl::maxDisplacement2() const {
+  double d = 0;
+  for (std::size_t i = 0; i < size(); ++i) d = std::max(d, (x[i] - xRef[i]).squaredNorm());
+  return d;
+}
+
+void SystemImpl::prepareDrag() {
+  const int n = int(size());
+  const double h = 0.5 * settings.timeStep;
+  hasDrag = false;
+  for (int i = 0; i < n; ++i)
+    if (beta[i] != 0.0) {
+      if (!(beta[i] > 0) || !std::isfinite(beta[i]))
+        throw Error("drag coefficient of particle id " + std::to_string(id[i]) +
+                    " must be finite and >= 0");
+      hasDrag = true;
+    }
+  dragPhi.assign(n, h);
+  if (!hasDrag) return;
+  for (int i = 0; i < n; ++i)
+    if (beta[i] > 0) {
+      const double b = beta[i] * invM[i];
+      dragPhi[i] = -std::expm1(-b * h) / b;
+    }
+}
+
+void SystemImpl::resetForces() {
+  const int n = int(size());
+  const Vec3 g = settings.gravity;
+#pragma omp parallel for schedule(static) num_threads(nThreads)
+  for (int i = 0; i < n; ++i) {
+    f[i] = m[i] * g + fExt[i];
+    t[i] = tExt[i];
+    contactCount[i] = 0;
+  }
+}
+
+void SystemImpl::computeForces(double dtHistory) {
+  stats.maxOverlapRatio = 0;
+  pairForces(dtHistory);
+  wallForces(dtHistory);
+}
+
+template <bool kDrag>
+static void kick(SystemImpl& s, bool drift) {
+  const int n = int(s.size());
+  const double dt = s.settings.timeStep;
+  const double h = 0.5 * dt;
+  const Vec3 g = s.settings.gravity;
+  double disp2 = 0;
+#pragma omp parallel for schedule(static) num_threads(s.nThreads) reduction(max : disp2)
+  for (int i = 0; i < n; ++i) {
+    const Vec3 a = s.f[i] * s.invM[i];
+    if (kDrag) {
+      const double b = s.beta[i] * s.invM[i];
+      const Vec3 v0 = s.v[i];
+      s.v[i] += s.dragPhi[i] * (a + b * (s.uFluid[i] - s.v[i]));
+      // drag impulse = momentum change minus the impulse of every other force
+      s.dragForce[i] += s.m[i] * (s.v[i] - v0) - h * s.f[i];
+    } else {
+      s.v[i] += h * a;
+    }
+    s.w[i] += (h * s.invI[i]) * s.t[i];
+    if (drift) {
+      s.x[i] += dt * s.v[i];
+      disp2 = std::max(disp2, (s.x[i] - s.xRef[i]).squaredNorm());
+      s.f[i] = s.m[i] * g + s.fExt[i];
+      s.t[i] = s.tExt[i];
+      s.contactCount[i] = 0;
+    }
+  }
+  if (drift) s.lastDisp2 = disp2;
+}
+
+void SystemImpl::stepOnce() {
+  const double dt = settings.timeStep;
+  if (!listValid) rebuildNeighbours();
+  if (!forcesValid) {
+    // set-up force evaluation: the histories are not advanced (as LIGGGHTS' setup)
+    resetForces();
+    computeForces(0.0);
+    forcesValid = true;
+  }
+  if (hasDrag)
+    kick<true>(*this, true);
+  else
+    kick<false>(*this, true);
+  if (lastDisp2 > 0.25 * skin * skin) rebuildNeighbours();
+  computeForces(dt);
+  if (hasDrag)
+    kick<true>(*this, false);
+  else
+    kick<false>(*this, false);
+  ++stats.steps;
+  stats.time += dt;
+}
+
+void SystemImpl::advance(double dtOuter) {
+  const double dt = settings.timeStep;
+  if (!(dtOuter >= 0)) throw Error("advance: dtOuter must be >= 0, got " + std::to_string(dtOuter));
+  const double ratio = dtOuter / dt;
+  const long long nSteps = std::llround(ratio);
+  if (std::fabs(double(nSteps) * dt - dtOuter) > 1e-9 * std::max(dtOuter, dt))
+    throw Error("advance: dtOuter = " + std::to_string(dtOuter) +
+                " s is not an integer multiple of the DEM time step " + std::to_string(dt) + " s");
+  if (nSteps == 0) return;
+  if (!setUpChecked) checkSetUp();
+  prepareDrag();
+  if (hasDrag) std::fill(dragForce.begin(), dragForce.end(), Vec3::Zero());
+  for (long long k = 0; k < nSteps; ++k) stepOnce();
+  if (hasDrag) {
+    const double inv = 1.0 / (double(nSteps) * dt);
+    for (auto& d : dragForce) d *= inv;
+  } else {
+    std::fill(dragForce.begin(), dragForce.end(), Vec3::Zero());
+  }
+}
+
+}  // namespace dem

@@ -1,0 +1,198 @@
+/**
+ * @file PackInput.cpp
+ * @brief demPackBed's input file and the packing sequence (insert, fall, damped settle, relax),
+ *        which follows the paper's code (dt 5e-6 s) and LIGGGHTS' in.settle of the benchmark.
+ */
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <ostream>
+#include <sstream>
+
+#include "dem/Insertion.hpp"
+#include "dem/PackBed.hpp"
+
+namespace dem {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+PackSpec readPackSpec(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error("demPackBed: cannot open input file '" + path + "'");
+  PackSpec s;
+  std::map<std::string, std::function<void(std::istream&)>> keys;
+  auto num = [](double& d) { return [&d](std::istream& is) { is >> d; }; };
+  keys["cylinderDiameter"] = num(s.cylinderDiameter);
+  keys["cylinderHeight"] = num(s.cylinderHeight);
+  keys["cylinderCentre"] = [&](std::istream& is) { is >> s.cx >> s.cy; };
+  keys["floorZ"] = num(s.floorZ);
+  keys["particleDiameter"] = num(s.particleDiameter);
+  keys["density"] = num(s.density);
+  keys["count"] = [&](std::istream& is) { is >> s.count; };
+  keys["youngsModulus"] = num(s.particle.youngsModulus);
+  keys["poissonRatio"] = num(s.particle.poissonRatio);
+  keys["restitution"] = num(s.particle.restitution);
+  keys["slidingFriction"] = num(s.particle.slidingFriction);
+  keys["rollingFriction"] = num(s.particle.rollingFriction);
+  keys["wallYoungsModulus"] = num(s.wall.youngsModulus);
+  keys["wallPoissonRatio"] = num(s.wall.poissonRatio);
+  keys["wallRestitution"] = num(s.wall.restitution);
+  keys["wallSlidingFriction"] = num(s.wall.slidingFriction);
+  keys["wallRollingFriction"] = num(s.wall.rollingFriction);
+  keys["timeStep"] = num(s.timeStep);
+  keys["runTimeStep"] = num(s.runTimeStep);
+  keys["fallTime"] = num(s.fallTime);
+  keys["settleTime"] = num(s.settleTime);
+  keys["dampingTime"] = num(s.dampingTime);
+  keys["relaxTime"] = num(s.relaxTime);
+  keys["insertionSolidFraction"] = num(s.insertionSolidFraction);
+  keys["insertVelocity"] = num(s.insertVelocity);
+  keys["seed"] = [&](std::istream& is) { is >> s.seed; };
+  keys["threads"] = [&](std::istream& is) { is >> s.threads; };
+  keys["output"] = [&](std::istream& is) { is >> s.output; };
+  keys["vtp"] = [&](std::istream& is) { is >> s.vtp; };
+  std::string line;
+  int ln = 0;
+  while (std::getline(in, line)) {
+    ++ln;
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    std::istringstream is(line);
+    std::string key;
+    if (!(is >> key)) continue;
+    auto it = keys.find(key);
+    const std::string where = path + ":" + std::to_string(ln) + ": ";
+    if (it == keys.end()) {
+      std::string valid;
+      for (const auto& k : keys) valid += " " + k.first;
+      throw Error(where + "unknown key '" + key + "'; valid keys:" + valid);
+    }
+    it->second(is);
+    if (is.fail()) throw Error(where + "bad value for '" + key + "'");
+    std::string rest;
+    if (is >> rest)
+      throw Error(where + "unexpected '" + rest + "' after the value of '" + key + "'");
+  }
+  if (!(s.particleDiameter > 0))
+    throw Error(path + ": particleDiameter must be given and > 0 (negative radius?)");
+  if (!(s.density > 0)) throw Error(path + ": density must be given and > 0");
+  if (s.count == 0) throw Error(path + ": count must be given and > 0");
+  if (s.output.empty()) throw Error(path + ": output (restart file to write) must be given");
+  if (!(s.cylinderDiameter > s.particleDiameter))
+    throw Error(path + ": cylinderDiameter must exceed particleDiameter");
+  if (!(s.cylinderHeight > s.floorZ + s.particleDiameter))
+    throw Error(path + ": cylinderHeight must exceed floorZ by more than a diameter");
+  s.particle.density = s.density;
+  return s;
+}
+
+int setUpCylinder(System& sys, const PackSpec& spec) {
+  Material p = spec.particle;
+  p.density = spec.density;
+  const int mp = sys.addMaterial(p);
+  const int mw = sys.addMaterial(spec.wall);
+  // particle-wall properties are the wall's own entries (NOTES.md: e 0.2, mu_s 0.1, mu_r 0.3)
+  sys.setPairProperties(mp, mw, spec.wall.restitution, spec.wall.slidingFriction,
+                        spec.wall.rollingFriction);
+  const double R = 0.5 * spec.cylinderDiameter;
+  sys.addCylinderWall(spec.cx, spec.cy, R, 0.0, spec.cylinderHeight, mw, "cylinder");
+  sys.addPlaneWall(Vec3(spec.cx, spec.cy, spec.floorZ), Vec3::UnitZ(), mw, 0.0, "floor");
+  sys.addPlaneWall(Vec3(spec.cx, spec.cy, spec.cylinderHeight), -Vec3::UnitZ(), mw, 0.0, "top");
+  return mp;
+}
+
+System packBed(const PackSpec& spec, std::ostream* log) {
+  System sys = insertBed(spec);
+  settleBed(sys, spec, log);
+  return sys;
+}
+
+System insertBed(const PackSpec& spec) {
+  Settings st;
+  st.timeStep = spec.timeStep;
+  st.threads = spec.threads;
+  System sys(st);
+  const int mp = setUpCylinder(sys, spec);
+  const double r = 0.5 * spec.particleDiameter;
+  const double R = 0.5 * spec.cylinderDiameter;
+  const double vp = kPi / 6 * std::pow(spec.particleDiameter, 3);
+  const double hIns = double(spec.count) * vp / (spec.insertionSolidFraction * kPi * R * R);
+  CylinderRegion reg{spec.cx, spec.cy, R, spec.floorZ,
+                     std::min(spec.floorZ + hIns + 2 * r, spec.cylinderHeight)};
+  insertParticles(sys, reg, spec.count, r, mp, spec.seed, Vec3(0, 0, spec.insertVelocity));
+  return sys;
+}
+
+void settleBed(System& sys, const PackSpec& spec, std::ostream* log) {
+  const double R = 0.5 * spec.cylinderDiameter;
+  auto report = [&](const char* phase, double time) {
+    if (!log) return;
+    const BedMeasures b = measureBed(sys, spec.cx, spec.cy, R, spec.floorZ, spec.cylinderHeight);
+    *log << phase << ": t = " << time << " s, KE = " << sys.kineticEnergy() << " J, bed height "
+         << b.height << " m, top " << b.topZ << " m, contacts/p " << b.contactsPerParticle
+         << ", max overlap/d " << b.maxOverlapRatio << std::endl;
+  };
+  report("inserted", 0);
+  SettleOptions fall;
+  fall.maxTime = spec.fallTime;
+  fall.kineticEnergyPerParticle = 1e-300;  // run the whole fall
+  fall.checkInterval = 0.05;
+  double tt = settle(sys, fall);
+  report("fall", tt);
+  if (spec.settleTime > 0) {
+    SettleOptions damp;
+    damp.maxTime = spec.settleTime;
+    damp.dampingTime = spec.dampingTime;
+    damp.checkInterval = 0.01;
+    tt += settle(sys, damp);
+    report("damped settle", tt);
+  }
+  const double runDt = spec.runTimeStep > 0 ? spec.runTimeStep : spec.timeStep;
+  sys.setTimeStep(runDt);
+  if (spec.relaxTime > 0) {
+    const long long n = std::max(1LL, std::llround(spec.relaxTime / runDt));
+    sys.advance(double(n) * runDt);
+    tt += double(n) * runDt;
+    report("relax", tt);
+  }
+}
+
+BedMeasures measureBed(const System& sys, double cx, double cy, double radius, double floorZ,
+                       double zTop) {
+  BedMeasures b;
+  const std::size_t n = sys.size();
+  if (!n) return b;
+  const auto& X = sys.positions();
+  const auto& Rr = sys.radii();
+  double vol = 0, dmean = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    b.meanZ += X[i][2] - floorZ;
+    b.topZ = std::max(b.topZ, X[i][2] + Rr[i] - floorZ);
+    vol += 4.0 / 3.0 * kPi * std::pow(Rr[i], 3);
+    dmean += 2 * Rr[i];
+    const double rho = std::hypot(X[i][0] - cx, X[i][1] - cy);
+    if (rho > radius || X[i][2] < floorZ || X[i][2] > zTop) ++b.outside;
+  }
+  b.meanZ /= double(n);
+  dmean /= double(n);
+  b.height = 2 * b.meanZ;
+  b.solidFraction = vol / (kPi * radius * radius * b.height);
+  // core: at least 2 d from the side wall, 2 d above the floor, 3 d below the mean top
+  const double rc = radius - 2 * dmean, z0 = floorZ + 2 * dmean, z1 = floorZ + b.height - 3 * dmean;
+  if (rc > 0 && z1 > z0) {
+    double vin = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::hypot(X[i][0] - cx, X[i][1] - cy) < rc && X[i][2] > z0 && X[i][2] < z1)
+        vin += 4.0 / 3.0 * kPi * std::pow(Rr[i], 3);
+    b.coreSolidFraction = vin / (kPi * rc * rc * (z1 - z0));
+  }
+  b.contactsPerParticle = 2.0 * double(sys.stats().contacts) / double(n);
+  b.maxOverlapRatio = sys.stats().maxOverlapRatio;
+  return b;
+}
+
+}  // namespace dem

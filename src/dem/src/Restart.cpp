@@ -1,0 +1,207 @@
+/**
+ * @file Restart.cpp
+ * @brief Exact binary restart: every piece of state that the next sub-step reads (particles,
+ *        forces of the last sub-step, tangential histories, the neighbour list itself and its
+ *        reference positions, wall near-lists, counters) is written bit for bit, so a restarted
+ *        run continues bit-identically (for the same thread count).
+ *
+ * Format: "LSFBDEM\0", uint32 version, then the fields in the order of serialise() below, in the
+ * machine's native byte order (little-endian on every supported platform).
+ */
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <type_traits>
+
+#include "SystemImpl.hpp"
+
+namespace dem {
+
+namespace {
+
+constexpr char kMagic[8] = {'L', 'S', 'F', 'B', 'D', 'E', 'M', '\0'};
+constexpr std::uint32_t kVersion = 1;
+
+struct Writer {
+  std::ofstream& o;
+  template <class T>
+  void pod(const T& v) {
+    static_assert(std::is_trivially_copyable<T>::value, "POD only");
+    o.write(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  void str(const std::string& s) {
+    pod(std::uint64_t(s.size()));
+    o.write(s.data(), std::streamsize(s.size()));
+  }
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    pod(std::uint64_t(v.size()));
+    if (!v.empty())
+      o.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(T)));
+  }
+  void v3(const Vec3& a) {
+    for (int d = 0; d < 3; ++d) pod(a[d]);
+  }
+};
+
+struct Reader {
+  std::ifstream& in;
+  const std::string& path;
+  void check() {
+    if (!in) throw Error("readRestart: file '" + path + "' is truncated or corrupt");
+  }
+  template <class T>
+  void pod(T& v) {
+    in.read(reinterpret_cast<char*>(&v), sizeof(T));
+    check();
+  }
+  void str(std::string& s) {
+    std::uint64_t n;
+    pod(n);
+    if (n > (1u << 20)) throw Error("readRestart: file '" + path + "' is corrupt (string)");
+    s.resize(n);
+    in.read(&s[0], std::streamsize(n));
+    check();
+  }
+  template <class T>
+  void vec(std::vector<T>& v) {
+    std::uint64_t n;
+    pod(n);
+    if (n > (std::uint64_t(1) << 36) / sizeof(T))
+      throw Error("readRestart: file '" + path + "' is corrupt (array size)");
+    v.resize(n);
+    if (n) in.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(T)));
+    check();
+  }
+  void v3(Vec3& a) {
+    for (int d = 0; d < 3; ++d) pod(a[d]);
+  }
+};
+
+// One function lists the fields for both directions, so writer and reader cannot drift apart.
+template <class IO, class S>
+void serialise(IO& io, S& s) {
+  auto& st = s.settings;
+  io.pod(st.timeStep);
+  io.v3(st.gravity);
+  io.pod(st.rayleighFraction);
+  io.pod(st.skinFraction);
+  io.pod(st.reorderEvery);
+  io.pod(st.threads);
+  io.str(st.contactModel);
+  io.str(st.rollingModel);
+
+  std::uint64_t nm = s.materials.size();
+  io.pod(nm);
+  s.materials.resize(nm);
+  for (auto& M : s.materials) {
+    io.str(M.name);
+    io.pod(M.density);
+    io.pod(M.youngsModulus);
+    io.pod(M.poissonRatio);
+    io.pod(M.restitution);
+    io.pod(M.slidingFriction);
+    io.pod(M.rollingFriction);
+  }
+  io.vec(s.overrides);
+
+  std::uint64_t nw = s.walls.size();
+  io.pod(nw);
+  s.walls.resize(nw);
+  for (auto& W : s.walls) {
+    int type = int(W.type);
+    io.pod(type);
+    W.type = WallType(type);
+    io.pod(W.material);
+    io.str(W.name);
+    io.v3(W.point);
+    io.v3(W.normal);
+    io.pod(W.halfExtent);
+    io.pod(W.cx);
+    io.pod(W.cy);
+    io.pod(W.radius);
+    io.pod(W.zMin);
+    io.pod(W.zMax);
+    io.vec(W.mesh.tri);
+    io.pod(W.mesh.bin);
+    io.v3(W.mesh.lo);
+    io.v3(W.mesh.hi);
+    io.pod(W.mesh.nb);
+    io.vec(W.mesh.binStart);
+    io.vec(W.mesh.binTri);
+    io.vec(W.history);
+    io.vec(W.near);
+    io.vec(W.nearTriStart);
+    io.vec(W.nearTri);
+  }
+
+  io.vec(s.x);
+  io.vec(s.v);
+  io.vec(s.w);
+  io.vec(s.f);
+  io.vec(s.t);
+  io.vec(s.fExt);
+  io.vec(s.tExt);
+  io.vec(s.beta);
+  io.vec(s.uFluid);
+  io.vec(s.dragForce);
+  io.vec(s.r);
+  io.vec(s.m);
+  io.vec(s.invM);
+  io.vec(s.invI);
+  io.vec(s.id);
+  io.vec(s.mat);
+  io.vec(s.contactCount);
+  io.vec(s.xRef);
+  io.pod(s.nextId);
+
+  io.vec(s.nbrStart);
+  io.vec(s.nbrJ);
+  io.vec(s.nbrHist);
+  io.pod(s.listValid);
+  io.pod(s.skin);
+  io.pod(s.rebuildsSinceReorder);
+  io.pod(s.forcesValid);
+  io.pod(s.stats);
+}
+
+}  // namespace
+
+void System::writeRestart(const std::string& path) const {
+  std::ofstream o(path, std::ios::binary | std::ios::trunc);
+  if (!o) throw Error("writeRestart: cannot open '" + path + "' for writing");
+  o.write(kMagic, 8);
+  Writer w{o};
+  w.pod(kVersion);
+  serialise(w, *impl_);
+  o.flush();
+  if (!o) throw Error("writeRestart: writing '" + path + "' failed (disk full?)");
+}
+
+System System::readRestart(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("readRestart: cannot open '" + path + "'");
+  char magic[8];
+  in.read(magic, 8);
+  if (!in || std::memcmp(magic, kMagic, 8) != 0)
+    throw Error("readRestart: '" + path + "' is not a libdem restart file");
+  Reader rd{in, path};
+  std::uint32_t version;
+  rd.pod(version);
+  if (version != kVersion)
+    throw Error("readRestart: '" + path + "' has version " + std::to_string(version) +
+                ", this libdem reads version " + std::to_string(kVersion));
+  Settings tmp;
+  System sys(tmp);
+  SystemImpl& s = *sys.impl_;
+  serialise(rd, s);
+  // derived state
+  s.nThreads = s.settings.threads > 0 ? s.settings.threads : s.nThreads;
+  s.deferred.assign(s.nThreads, {});
+  s.updatePairTable();
+  if (s.nbrStart.size() != s.x.size() + 1) s.listValid = false;
+  if (s.listValid) s.partitionRows();
+  return sys;
+}
+
+}  // namespace dem

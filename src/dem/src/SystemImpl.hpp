@@ -1,0 +1,182 @@
+/**
+ * @file SystemImpl.hpp
+ * @brief Internal state of a dem::System (not installed; used by the sources in src/).
+ *
+ * Layout (structure of arrays): one std::vector per per-particle quantity, index i = storage
+ * slot. Everything that a restart needs to continue bit-identically lives here, and Restart.cpp
+ * writes every member listed in serialise().
+ *
+ * The work of one sub-step is split by task, one source file each (as in Lethe):
+ *   BroadSearch.cpp  cell lists (binning) and the periodic re-ordering along the cells,
+ *   FineSearch.cpp   the Verlet (half) neighbour list, wall near-lists, history transfer,
+ *   ContactForce.cpp the Hertz-Mindlin pair law (paper sec. 2.1, eqs. 4-7, Table 1),
+ *   Walls.cpp        plane / cylinder / STL walls and the particle-wall law,
+ *   Integrator.cpp   velocity Verlet with the implicit (exponential) drag update.
+ */
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dem/System.hpp"
+
+namespace dem {
+
+/// Pair constants of the Hertz-Mindlin law for two materials (Table 1 mixing rules).
+struct PairConstants {
+  double knFactor = 0;  ///< 4/3 Y*: k_n = knFactor sqrt(R* dn)
+  double ktFactor = 0;  ///< 8 G*: k_t = ktFactor sqrt(R* dn)
+  double gnFactor = 0;  ///< 2 sqrt(5/6) |beta| sqrt(2 Y*): gamma_n = gnFactor sqrt(m* sqrt(R* dn))
+  double gtFactor = 0;  ///< 2 sqrt(5/6) |beta| sqrt(8 G*): gamma_t = gtFactor sqrt(m* sqrt(R* dn))
+  double muS = 0;       ///< sliding friction (eq. 5)
+  double muR = 0;       ///< rolling friction (eq. 7)
+  double yStar = 0;     ///< effective Young's modulus Y*
+  double restitution = 1;
+};
+
+/// Explicit pair override set by setPairProperties().
+struct PairOverride {
+  int a = 0, b = 0;
+  double restitution = 0, slidingFriction = 0, rollingFriction = 0;
+};
+
+/// Triangulated wall (STL) with a uniform bin grid over its triangles.
+struct TriMesh {
+  std::vector<std::array<Vec3, 3>> tri;
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  double bin = 0;
+  std::array<int, 3> nb = {0, 0, 0};
+  std::vector<int> binStart, binTri;  ///< CSR: triangles overlapping each bin
+  void buildBins(double binSize);
+};
+
+enum class WallType : int { Plane = 0, Cylinder = 1, Stl = 2 };
+
+struct Wall {
+  WallType type = WallType::Plane;
+  int material = 0;
+  std::string name;
+  // plane
+  Vec3 point = Vec3::Zero(), normal = Vec3::UnitZ();
+  double halfExtent = 0;
+  // cylinder
+  double cx = 0, cy = 0, radius = 0, zMin = 0, zMax = 0;
+  // STL
+  TriMesh mesh;
+  // --- per-particle state -------------------------------------------------
+  std::vector<Vec3> history;  ///< tangential overlap of particle i against this wall (size N)
+  std::vector<int> near;      ///< particles that may touch this wall until the next rebuild
+  std::vector<int> nearTriStart, nearTri;  ///< STL only: candidate triangles of near[k] (CSR)
+};
+
+/// A contribution to a particle owned by another thread's range, applied after the loop.
+struct Deferred {
+  int j;
+  double f[3];
+  double t[3];
+};
+
+class SystemImpl {
+ public:
+  explicit SystemImpl(const Settings& s);
+
+  // ---- settings, materials, walls ----------------------------------------------
+  Settings settings;
+  std::vector<Material> materials;
+  std::vector<PairOverride> overrides;
+  std::vector<PairConstants> pairTable;  ///< nMat x nMat, rebuilt by updatePairTable()
+  std::vector<Wall> walls;
+
+  // ---- particles (SoA) -------------------------------------------------------------
+  std::vector<Vec3> x, v, w, f, t;  ///< position, velocity, angular velocity, force, torque
+  std::vector<Vec3> fExt, tExt;     ///< caller's explicit force and torque
+  std::vector<double> beta;         ///< implicit drag coefficient (kg/s)
+  std::vector<Vec3> uFluid;         ///< fluid velocity for the implicit drag
+  std::vector<Vec3> dragForce;      ///< mean drag force applied over the last advance()
+  std::vector<double> r, m, invM, invI;
+  std::vector<std::int64_t> id;
+  std::vector<int> mat;
+  std::vector<int> contactCount;
+  std::vector<Vec3> xRef;       ///< positions at the last neighbour-list build
+  std::vector<double> dragPhi;  ///< (1 - exp(-b h))/b per particle for this advance (scratch)
+  bool hasDrag = false;
+  double lastDisp2 = 0;  ///< largest squared displacement since the last build (last drift)
+  std::int64_t nextId = 0;
+
+  // ---- neighbour list (half list, j > i, CSR by i) and tangential histories ---------------
+  std::vector<int> nbrStart;  ///< size N+1
+  std::vector<int> nbrJ;
+  std::vector<Vec3> nbrHist;  ///< tangential overlap of i relative to j (eq. 4, 5)
+  std::vector<int> rowBegin;  ///< thread t owns rows [rowBegin[t], rowBegin[t+1])
+  bool listValid = false;
+  double skin = 0;
+  std::uint64_t rebuildsSinceReorder = 0;
+
+  // ---- bookkeeping ----------------------------------------------------------------------------
+  Stats stats;
+  bool forcesValid = false;  ///< f, t hold the forces at the current positions
+  mutable bool setUpChecked = false;
+  int nThreads = 1;
+  std::vector<std::vector<Deferred>> deferred;  ///< per thread (scratch, not state)
+
+  // ---- operations ----------------------------------------------------------------------------
+  std::size_t size() const { return x.size(); }
+  void addParticleSlot(const Vec3& pos, const Vec3& vel, double radius, int material,
+                       std::int64_t pid);
+  void updatePairTable();
+  const PairConstants& pair(int a, int b) const {
+    return pairTable[static_cast<std::size_t>(a) * materials.size() + b];
+  }
+  double rayleighTime() const;
+  double maxSafeTimeStep() const { return settings.rayleighFraction * rayleighTime(); }
+  void checkTimeStep(double dt) const;
+  void checkSetUp() const;
+  void invalidate() {
+    listValid = false;
+    forcesValid = false;
+    setUpChecked = false;
+  }
+
+  // BroadSearch.cpp
+  /// Permutation new index -> old index that sorts the particles along the cells.
+  std::vector<int> cellOrder(double cellSize) const;
+  /// Apply a permutation (new -> old) to every per-particle array.
+  void permute(const std::vector<int>& newToOld);
+
+  // FineSearch.cpp
+  void rebuildNeighbours();
+  void buildWallNearLists();
+  void partitionRows();
+
+  // ContactForce.cpp
+  void pairForces(double dt);
+  double pairElasticEnergy() const;
+
+  // Walls.cpp
+  void wallForces(double dt);
+  double wallElasticEnergy() const;
+  void checkWalls() const;
+
+  // Integrator.cpp
+  void prepareDrag();
+  void resetForces();
+  void computeForces(double dtHistory);
+  void stepOnce();
+  void advance(double dtOuter);
+  double maxDisplacement2() const;
+};
+
+/// Hertz-Mindlin pair constants for two materials (Table 1), e/mu chosen by the caller.
+PairConstants makePairConstants(const Material& a, const Material& b, double restitution,
+                                double muS, double muR);
+
+/// Closest point on triangle (a, b, c) to p.
+Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+
+/// Read an ASCII or binary STL file into triangles; throws Error naming the file.
+std::vector<std::array<Vec3, 3>> readStl(const std::string& path);
+
+}  // namespace dem

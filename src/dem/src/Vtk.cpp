@@ -1,0 +1,97 @@
+/**
+ * @file Vtk.cpp
+ * @brief Post-processing output: VTK XML PolyData (.vtp) of the particles and .pvd series.
+ *
+ * The .vtp has one vertex per particle and the point arrays id (Int64), diameter, velocity,
+ * angularVelocity, force (Float64) and contactCount (Int32), ASCII, readable by ParaView and
+ * python3-vtk9 (vtkXMLPolyDataReader).
+ */
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "SystemImpl.hpp"
+
+namespace dem {
+
+namespace {
+void vecArray(std::ostream& o, const char* name, const std::vector<Vec3>& a) {
+  o << "        <DataArray type=\"Float64\" Name=\"" << name
+    << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  char buf[96];
+  for (const auto& p : a) {
+    std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g\n", p[0], p[1], p[2]);
+    o << buf;
+  }
+  o << "        </DataArray>\n";
+}
+}  // namespace
+
+void System::writeVtp(const std::string& path) const {
+  const SystemImpl& s = *impl_;
+  std::ofstream o(path);
+  if (!o) throw Error("writeVtp: cannot open '" + path + "' for writing");
+  const std::size_t n = s.size();
+  o << "<?xml version=\"1.0\"?>\n"
+    << "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\" "
+       "header_type=\"UInt64\">\n"
+    << "  <PolyData>\n"
+    << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"" << n
+    << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
+    << "      <PointData Scalars=\"diameter\" Vectors=\"velocity\">\n";
+  o << "        <DataArray type=\"Int64\" Name=\"id\" format=\"ascii\">\n";
+  for (auto v : s.id) o << v << "\n";
+  o << "        </DataArray>\n";
+  o << "        <DataArray type=\"Float64\" Name=\"diameter\" format=\"ascii\">\n";
+  char buf[64];
+  for (double r : s.r) {
+    std::snprintf(buf, sizeof buf, "%.9g\n", 2 * r);
+    o << buf;
+  }
+  o << "        </DataArray>\n";
+  vecArray(o, "velocity", s.v);
+  vecArray(o, "angularVelocity", s.w);
+  vecArray(o, "force", s.f);
+  o << "        <DataArray type=\"Int32\" Name=\"contactCount\" format=\"ascii\">\n";
+  for (int c : s.contactCount) o << c << "\n";
+  o << "        </DataArray>\n";
+  o << "        <DataArray type=\"Int32\" Name=\"material\" format=\"ascii\">\n";
+  for (int c : s.mat) o << c << "\n";
+  o << "        </DataArray>\n";
+  o << "      </PointData>\n      <Points>\n";
+  o << "        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" "
+       "format=\"ascii\">\n";
+  for (const auto& p : s.x) {
+    std::snprintf(buf, sizeof buf, "%.12g %.12g %.12g\n", p[0], p[1], p[2]);
+    o << buf;
+  }
+  o << "        </DataArray>\n      </Points>\n      <Verts>\n";
+  o << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i) o << i << "\n";
+  o << "        </DataArray>\n";
+  o << "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i) o << i + 1 << "\n";
+  o << "        </DataArray>\n      </Verts>\n";
+  o << "    </Piece>\n  </PolyData>\n</VTKFile>\n";
+  if (!o) throw Error("writeVtp: writing '" + path + "' failed");
+}
+
+PvdSeries::PvdSeries(std::string pvdPath) : path_(std::move(pvdPath)) {}
+
+void PvdSeries::add(double time, const std::string& vtpRelativePath) {
+  entries_.emplace_back(time, vtpRelativePath);
+  std::ofstream o(path_, std::ios::trunc);
+  if (!o) throw Error("PvdSeries: cannot write '" + path_ + "'");
+  o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
+       "byte_order=\"LittleEndian\">\n  <Collection>\n";
+  char buf[32];
+  for (const auto& e : entries_) {
+    std::snprintf(buf, sizeof buf, "%.12g", e.first);
+    o << "    <DataSet timestep=\"" << buf << "\" group=\"\" part=\"0\" file=\"" << e.second
+      << "\"/>\n";
+  }
+  o << "  </Collection>\n</VTKFile>\n";
+  if (!o) throw Error("PvdSeries: writing '" + path_ + "' failed");
+}
+
+}  // namespace dem
