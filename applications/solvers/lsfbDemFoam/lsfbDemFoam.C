@@ -48,7 +48,7 @@ Usage
 namespace
 {
 
-Foam::string hms(const double s)
+std::string hms(const double s)
 {
     const long t = long(s + 0.5);
     char buf[64];
@@ -56,7 +56,7 @@ Foam::string hms(const double s)
     (
         buf, sizeof(buf), "%ld:%02ld:%02ld", t/3600, (t/60)%60, t%60
     );
-    return Foam::string(buf);
+    return std::string(buf);
 }
 
 } // End anonymous namespace
@@ -79,6 +79,7 @@ int main(int argc, char *argv[])
     #include "createControl.H"
     #include "createFields.H"
     #include "initContinuityErrs.H"
+    scalar sumLocalContErr = 0;
 
     // The coupling interval is deltaT: fixed, a multiple of dt_DEM
     if (runTime.controlDict().getOrDefault<bool>("adjustTimeStep", false))
@@ -134,7 +135,7 @@ int main(int argc, char *argv[])
             }
         }
 
-        #include "continuityErrs.H"
+        #include "vansContinuityErrs.H"
         const scalar wallCFD =
             std::chrono::duration<double>(clock::now() - tCFD0).count();
 
@@ -166,7 +167,7 @@ int main(int argc, char *argv[])
             << "    bed height " << coupling.cloud().bedHeight() << " m"
             << "  eps [" << gMin(eps.primitiveField()) << ", "
             << gMax(eps.primitiveField()) << "]"
-            << "  elapsed " << hms(elapsed) << "  ETA " << hms(eta)
+            << "  elapsed " << hms(elapsed).c_str() << "  ETA " << hms(eta).c_str()
             << nl << endl;
     }
 

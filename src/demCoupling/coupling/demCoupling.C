@@ -156,6 +156,7 @@ Foam::lsfb::demCoupling::demCoupling
     voidFractionModel_(),
     smoothing_(),
     bounded_(false),
+    smoothSources_(true),
     epsMin_(0),
     epsMax_(1),
     forces_(),
@@ -276,6 +277,7 @@ Foam::lsfb::demCoupling::demCoupling
         voidFractionModel_ = voidFractionModel::New(vd);
         smoothing_ = smoothingModel::New(vd.subDict("smoothing"));
         bounded_ = vd.get<bool>("bounded");
+        smoothSources_ = vd.getOrDefault<bool>("smoothSources", true);
         if (bounded_)
         {
             epsMin_ = vd.get<scalar>("minimum");
@@ -372,6 +374,7 @@ void Foam::lsfb::demCoupling::evolve
     SpFluid_.setSize(n);
     SuAll_.setSize(n);
     SpAll_.setSize(n);
+    UfAtForce_.setSize(n);
     forceCell_ = cells;
 
     const scalarField& epsI = eps_.primitiveField();
@@ -415,6 +418,7 @@ void Foam::lsfb::demCoupling::evolve
         SpFluid_[i] = toFluid.Sp;
         SuAll_[i] = total.Su;
         SpAll_[i] = total.Sp;
+        UfAtForce_[i] = ps.Uf;
     }
 
     const auto t1 = clock::now();
@@ -437,8 +441,13 @@ void Foam::lsfb::demCoupling::evolve
     F = Zero;
     Fpf = Zero;
 
+    //    The implicit drag the DEM actually applied over the sub-steps,
+    //    beta (u - v_mean), comes back from the DEM (dragForces), so the
+    //    fluid takes exactly the opposite momentum: v_mean = u - f_d/beta.
     const labelList& oldSlot = cloud_.oldSlot();
     const std::vector<dem::Vec3>& vNew = sys.velocities();
+    const std::vector<dem::Vec3>* fDrag =
+        cloud_.frozen() ? nullptr : &sys.dragForces();
     vOld_.setSize(n);
 
     for (label i = 0; i < n; ++i)
@@ -447,9 +456,17 @@ void Foam::lsfb::demCoupling::evolve
         const label c = forceCell_[j];
         const vector v(toFoam(vNew[i]));
 
+        vector vMean(v);
+        vector fImplicit(SpAll_[j]*(UfAtForce_[j] - v));
+        if (fDrag && SpAll_[j] > 0)
+        {
+            fImplicit = toFoam((*fDrag)[i]);
+            vMean = UfAtForce_[j] - fImplicit/SpAll_[j];
+        }
+
         K[c] += SpFluid_[j];
-        F[c] += SpFluid_[j]*v - SuFluid_[j];
-        Fpf[c] += SuAll_[j] + SpAll_[j]*(UI[c] - v);
+        F[c] += SpFluid_[j]*vMean - SuFluid_[j];
+        Fpf[c] += SuAll_[j] + fImplicit;
         vOld_[i] = v;
     }
 
@@ -457,6 +474,14 @@ void Foam::lsfb::demCoupling::evolve
     K /= rho_*V;
     F /= rho_*V;
     Fpf /= V;
+
+    if (smoothSources_ && smoothing_->active())
+    {
+        // Spread the source like the void fraction (see implicitDiffusion.H)
+        smoothing_->smooth(Ksp_);
+        smoothing_->smooth(Fexp_);
+        smoothing_->smooth(Fpf_);
+    }
     Ksp_.correctBoundaryConditions();
     Fpf_.correctBoundaryConditions();
 
@@ -480,6 +505,8 @@ void Foam::lsfb::demCoupling::report(Ostream& os) const
         << "    void fraction: " << voidFractionModel_->type()
         << ", smoothing: ";
     smoothing_->writeCoeffs(os);
+    os  << nl << "    momentum source smoothed like eps: "
+        << (smoothSources_ && smoothing_->active() ? "yes" : "no");
     os  << nl << "    bounded: ";
     if (bounded_)
     {

@@ -92,6 +92,9 @@ class demCoupling
         //- Bound the void fraction?
         bool bounded_;
 
+        //- Smooth the momentum source with the void-fraction operator
+        bool smoothSources_;
+
         //- Bounds (if bounded)
         scalar epsMin_;
         scalar epsMax_;
@@ -126,6 +129,7 @@ class demCoupling
         List<scalar> SpFluid_;
         List<vector> SuAll_;
         List<scalar> SpAll_;
+        List<vector> UfAtForce_;
         labelList forceCell_;
 
         //- Wall time of the last step [s]

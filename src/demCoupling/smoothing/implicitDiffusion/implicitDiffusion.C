@@ -6,6 +6,7 @@
 #include "addToRunTimeSelectionTable.H"
 #include "fvm.H"
 #include "fvc.H"
+#include "zeroGradientFvPatchFields.H"
 
 namespace Foam
 {
@@ -64,7 +65,53 @@ void Foam::lsfb::smoothingModels::implicitDiffusion::smooth
      ==
         source
     );
-    smoothEqn.solve();
+    smoothEqn.solve(eps.mesh().solver("voidFraction"));
+}
+
+
+void Foam::lsfb::smoothingModels::implicitDiffusion::smooth
+(
+    volVectorField& f
+) const
+{
+    if (L_ <= 0)
+    {
+        return;
+    }
+
+    // Solve on a copy with zero-gradient patches (f itself may have fixed
+    // patches), then copy the internal values back
+    volVectorField fs
+    (
+        IOobject
+        (
+            "smoothSource",
+            f.mesh().time().timeName(),
+            f.mesh(),
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        f.mesh(),
+        dimensioned<vector>("zero", f.dimensions(), Zero),
+        zeroGradientFvPatchVectorField::typeName
+    );
+    fs.primitiveFieldRef() = f.primitiveField();
+    fs.correctBoundaryConditions();
+
+    const volVectorField source("smoothSourceRaw", fs);
+    const dimensionedScalar L2("L2", dimArea, sqr(L_));
+
+    fvVectorMatrix smoothEqn
+    (
+        fvm::Sp(dimensionedScalar("one", dimless, scalar(1)), fs)
+      - fvm::laplacian(L2, fs)
+     ==
+        source
+    );
+    smoothEqn.solve(f.mesh().solver("voidFraction"));
+
+    f.primitiveFieldRef() = fs.primitiveField();
 }
 
 

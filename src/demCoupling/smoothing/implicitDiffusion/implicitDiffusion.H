@@ -14,6 +14,15 @@ Description
     come from fvSolution/solvers/voidFraction and the Laplacian scheme from
     fvSchemes (laplacianSchemes, e.g. default Gauss linear corrected).
 
+    The particle -> fluid momentum source is smoothed with the same
+    operator (couplingProperties/voidFraction/smoothSources, default yes;
+    same solver settings, fvSolution/solvers/voidFraction): the fluid sees
+    the particle volume and the particle forces spread alike, which keeps
+    eps + (solid fraction) = 1 where the pressure gradient acts.  Without
+    it the bed's pressure drop falls short by about L/H (H the bed height),
+    because the smoothed eps exceeds 1 - solid fraction inside the bed's
+    top and bottom layers.
+
         smoothing
         {
             model   implicitDiffusion;
@@ -54,6 +63,13 @@ public:
     virtual ~implicitDiffusion() = default;
 
     virtual void smooth(volScalarField& eps) const;
+
+    virtual void smooth(volVectorField& f) const;
+
+    virtual bool active() const
+    {
+        return L_ > 0;
+    }
 
     virtual void writeCoeffs(Ostream& os) const;
 };

@@ -44,6 +44,14 @@ public:
 
     virtual void smooth(volScalarField& eps) const;
 
+    virtual void smooth(volVectorField&) const
+    {}
+
+    virtual bool active() const
+    {
+        return false;
+    }
+
     virtual void writeCoeffs(Ostream& os) const;
 };
 

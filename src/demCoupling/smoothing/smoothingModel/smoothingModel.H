@@ -67,6 +67,13 @@ public:
         //- Smooth eps in place (boundary values are corrected)
         virtual void smooth(volScalarField& eps) const = 0;
 
+        //- Smooth a per-volume source field with the same operator
+        //  (internal values only; the integral over the mesh is kept)
+        virtual void smooth(volVectorField& f) const = 0;
+
+        //- Does smoothing change anything?
+        virtual bool active() const = 0;
+
         //- For the start-up log
         virtual void writeCoeffs(Ostream& os) const = 0;
 };
