@@ -586,6 +586,9 @@ Foam::lsfb::demCloud::demCloud(const fvMesh& mesh, const vector& g)
         }
     }
 
+    // Or given: z of the surface the bed rests on [m]
+    dict_.readIfPresent("bedBase", bedBase_);
+
     const fileName rst(restartPath(mesh.time().timeName()));
 
     Info<< "demCloud: reading " << dict_.objectPath() << nl;
