@@ -654,8 +654,16 @@ Foam::lsfb::demCloud::demCloud(const fvMesh& mesh, const vector& g)
 
     try
     {
-        system_->setGravity(toDem(g));
-        system_->setTimeStep(timeStep_);
+        // Leave an exact restart untouched when nothing changes
+        const dem::Vec3 gDem(toDem(g));
+        if ((system_->settings().gravity - gDem).norm() > 0)
+        {
+            system_->setGravity(gDem);
+        }
+        if (system_->timeStep() != timeStep_)
+        {
+            system_->setTimeStep(timeStep_);
+        }
         system_->checkSetUp();
     }
     catch (const dem::Error& err)

@@ -124,6 +124,87 @@ void Foam::lsfb::demCoupling::updateVoidFraction()
 }
 
 
+void Foam::lsfb::demCoupling::correctBarrierGradient
+(
+    const volScalarField& p,
+    volVectorField& gradP
+) const
+{
+    // Next to a particle-only barrier (the floating wall on a layer of cell
+    // faces) the pressure has a kink: flat in the particle-free calming zone,
+    // the bed's slope above.  The Gauss gradient of the first bed cell then
+    // mixes both sides (3/4 of the slope in 1D) and the bottom particles
+    // feel too small a pressure force.  There, use a least-squares gradient
+    // from the cell's neighbours on its own side of the barrier.
+    const labelList& bf = smoothing_->barrierFaces(mesh_);
+    if (bf.empty())
+    {
+        return;
+    }
+
+    const labelList& own = mesh_.faceOwner();
+    const labelList& nei = mesh_.faceNeighbour();
+    const cellList& cellFaces = mesh_.cells();
+    const vectorField& C = mesh_.C();
+    const vectorField& Cf = mesh_.faceCentres();
+    const label nInternal = mesh_.nInternalFaces();
+
+    boolList isBarrier(mesh_.nFaces(), false);
+    for (const label f : bf)
+    {
+        isBarrier[f] = true;
+    }
+
+    labelHashSet done;
+    for (const label f : bf)
+    {
+        for (const label c : {own[f], nei[f]})
+        {
+            if (!done.insert(c))
+            {
+                continue;
+            }
+            symmTensor dd(Zero);
+            vector dp(Zero);
+            for (const label g : cellFaces[c])
+            {
+                if (isBarrier[g])
+                {
+                    continue;
+                }
+                vector d;
+                scalar dpv;
+                if (g < nInternal)
+                {
+                    const label o = (own[g] == c) ? nei[g] : own[g];
+                    d = C[o] - C[c];
+                    dpv = p[o] - p[c];
+                }
+                else
+                {
+                    const label patchi = mesh_.boundaryMesh().whichPatch(g);
+                    const label k = g - mesh_.boundaryMesh()[patchi].start();
+                    const fvPatchScalarField& pp = p.boundaryField()[patchi];
+                    if (pp.size() == 0)
+                    {
+                        continue;   // empty patch
+                    }
+                    d = Cf[g] - C[c];
+                    dpv = pp[k] - p[c];
+                }
+                const scalar w = 1/magSqr(d);
+                dd += w*sqr(d);
+                dp += w*d*dpv;
+            }
+            if (mag(det(dd)) > VSMALL)
+            {
+                gradP[c] = inv(dd) & dp;
+            }
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::lsfb::demCoupling::demCoupling
@@ -333,6 +414,7 @@ void Foam::lsfb::demCoupling::evolve
     if (needGradP_)
     {
         gradP = fvc::grad(p);
+        correctBarrierGradient(p, gradP.ref());
         fluid.gradP = &gradP();
     }
     if (needVorticity_)

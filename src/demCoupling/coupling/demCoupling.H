@@ -145,6 +145,13 @@ class demCoupling
         //- Read the forces dictionary
         void readForces(const dictionary& dict);
 
+        //- One-sided gradient next to particle-only barriers
+        void correctBarrierGradient
+        (
+            const volScalarField& p,
+            volVectorField& gradP
+        ) const;
+
 
 public:
 

@@ -27,8 +27,27 @@ Foam::lsfb::smoothingModels::implicitDiffusion::implicitDiffusion
 )
 :
     smoothingModel(dict),
-    L_(0)
+    L_(0),
+    barriers_(),
+    L2fPtr_(),
+    barrierFaces_()
 {
+    const dictionary* bPtr = dict.findDict("barriers");
+    if (bPtr)
+    {
+        for (const entry& e : *bPtr)
+        {
+            const vector pt(e.dict().get<vector>("point"));
+            vector n(e.dict().get<vector>("normal"));
+            if (mag(n) < VSMALL)
+            {
+                FatalIOErrorInFunction(e.dict())
+                    << "Barrier " << e.keyword() << ": zero 'normal'"
+                    << exit(FatalIOError);
+            }
+            barriers_.append(Pair<vector>(pt, n/mag(n)));
+        }
+    }
     if (!dict.readIfPresent("length", L_))
     {
         FatalIOErrorInFunction(dict)
@@ -44,6 +63,60 @@ Foam::lsfb::smoothingModels::implicitDiffusion::implicitDiffusion
 }
 
 
+const Foam::surfaceScalarField&
+Foam::lsfb::smoothingModels::implicitDiffusion::L2f(const fvMesh& mesh) const
+{
+    if (!L2fPtr_.valid())
+    {
+        L2fPtr_.reset
+        (
+            new surfaceScalarField
+            (
+                IOobject
+                (
+                    "smoothingL2",
+                    mesh.time().timeName(),
+                    mesh,
+                    IOobject::NO_READ,
+                    IOobject::NO_WRITE,
+                    false
+                ),
+                mesh,
+                dimensionedScalar("L2", dimArea, sqr(L_))
+            )
+        );
+        surfaceScalarField& L2 = *L2fPtr_;
+        const surfaceVectorField& Cf = mesh.Cf();
+        const surfaceVectorField& Sf = mesh.Sf();
+        const scalar tol = 1e-6*Foam::cbrt(gAverage(mesh.V()));
+
+        label nBlocked = 0;
+        DynamicList<label> blocked;
+        forAll(L2, facei)
+        {
+            for (const Pair<vector>& b : barriers_)
+            {
+                const vector nf(Sf[facei]/mag(Sf[facei]));
+                if
+                (
+                    mag((Cf[facei] - b.first()) & b.second()) < tol
+                 && mag(nf & b.second()) > 1 - 1e-6
+                )
+                {
+                    L2[facei] = 0;
+                    blocked.append(facei);
+                    ++nBlocked;
+                }
+            }
+        }
+        barrierFaces_.transfer(blocked);
+        Info<< "    smoothing barriers: " << nBlocked
+            << " internal faces with L = 0" << endl;
+    }
+    return *L2fPtr_;
+}
+
+
 void Foam::lsfb::smoothingModels::implicitDiffusion::smooth
 (
     volScalarField& eps
@@ -56,7 +129,7 @@ void Foam::lsfb::smoothingModels::implicitDiffusion::smooth
     }
 
     const volScalarField source("epsRaw", eps);
-    const dimensionedScalar L2("L2", dimArea, sqr(L_));
+    const surfaceScalarField& L2 = L2f(eps.mesh());
 
     fvScalarMatrix smoothEqn
     (
@@ -100,7 +173,7 @@ void Foam::lsfb::smoothingModels::implicitDiffusion::smooth
     fs.correctBoundaryConditions();
 
     const volVectorField source("smoothSourceRaw", fs);
-    const dimensionedScalar L2("L2", dimArea, sqr(L_));
+    const surfaceScalarField& L2 = L2f(f.mesh());
 
     fvVectorMatrix smoothEqn
     (
@@ -122,4 +195,8 @@ void Foam::lsfb::smoothingModels::implicitDiffusion::writeCoeffs
 {
     os  << "alpha - div(L^2 grad alpha) = eps (eq. 40), L = " << L_
         << " m, L^2 = " << sqr(L_) << " m2";
+    for (const Pair<vector>& b : barriers_)
+    {
+        os  << ", barrier plane " << b.first() << " normal " << b.second();
+    }
 }

@@ -27,7 +27,19 @@ Description
         {
             model   implicitDiffusion;
             length  5.33e-3;    // L [m], required; the paper: 2 d_p
+            // optional: planes the smoothing does not cross (L = 0 on the
+            // mesh faces lying on them), e.g. the particle-only floating
+            // wall, so that no particle volume is spread into the calming
+            // zone where no particle can be; default none
+            barriers
+            {
+                floating { point (0 0 0.1); normal (0 0 1); }
+            }
         }
+
+    A barrier only acts where mesh faces lie on it (the floating wall on a
+    layer of cell faces, as in the paper's mesh); the log gives the number
+    of faces found.
 
 SourceFiles
     implicitDiffusion.C
@@ -38,6 +50,8 @@ SourceFiles
 #define lsfb_smoothingModels_implicitDiffusion_H
 
 #include "smoothingModel.H"
+#include "surfaceFields.H"
+#include "Pair.H"
 
 namespace Foam
 {
@@ -52,6 +66,18 @@ class implicitDiffusion
 {
     //- Smoothing length L [m]
     scalar L_;
+
+    //- The barrier planes (point, unit normal)
+    List<Pair<vector>> barriers_;
+
+    //- L^2 on the faces (zero on the barriers), built on first use
+    mutable autoPtr<surfaceScalarField> L2fPtr_;
+
+    //- Internal faces on the barriers
+    mutable labelList barrierFaces_;
+
+    //- L^2 on the faces
+    const surfaceScalarField& L2f(const fvMesh& mesh) const;
 
 public:
 
@@ -69,6 +95,13 @@ public:
     virtual bool active() const
     {
         return L_ > 0;
+    }
+
+    //- Internal faces on the barrier planes
+    virtual const labelList& barrierFaces(const fvMesh& mesh) const
+    {
+        L2f(mesh);
+        return barrierFaces_;
     }
 
     virtual void writeCoeffs(Ostream& os) const;

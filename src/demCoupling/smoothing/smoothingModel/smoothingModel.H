@@ -19,6 +19,7 @@ SourceFiles
 
 #include "volFields.H"
 #include "runTimeSelectionTables.H"
+#include "labelList.H"
 
 namespace Foam
 {
@@ -73,6 +74,12 @@ public:
 
         //- Does smoothing change anything?
         virtual bool active() const = 0;
+
+        //- Internal faces on particle-only barrier planes (none by default)
+        virtual const labelList& barrierFaces(const fvMesh&) const
+        {
+            return labelList::null();
+        }
 
         //- For the start-up log
         virtual void writeCoeffs(Ostream& os) const = 0;
