@@ -5,7 +5,8 @@
 //                                         - Ksp U + Fexp          (eq. 14)
 // in non-conservative form (the continuity residual is removed, as in
 // DPMFoam), with the particle source split implicit/explicit; the
-// explicit part and the pressure enter through face fluxes (phiForces).
+// explicit part and the pressure enter the pressure equation through face
+// fluxes (phiForces, eps_f rAU_f snGrad p).
 
 const volScalarField& Ksp = coupling.Ksp();
 const volVectorField& Fexp = coupling.Fexp();
@@ -51,15 +52,18 @@ if (!modelA)
 // Explicit particle source as a face flux (zero on every patch)
 surfaceScalarField phiForces("phiForces", fvc::flux(rAU*Fexp));
 
+// Cell-centred pressure gradient and explicit source in the predictor and
+// the corrector (as pimpleFoam); the face fluxes carry them in the pressure
+// equation.  (Reconstructing them from the face fluxes, as DPMFoam does,
+// diverged within a few steps on the O-grid column meshes.)
 if (pimple.momentumPredictor())
 {
-    solve
-    (
-        UEqn
-     ==
-        fvc::reconstruct
-        (
-            phiForces/rAUf - pCoeff*fvc::snGrad(p)*mesh.magSf()
-        )
-    );
+    if (modelA)
+    {
+        solve(UEqn == Fexp - eps*fvc::grad(p));
+    }
+    else
+    {
+        solve(UEqn == Fexp - fvc::grad(p));
+    }
 }

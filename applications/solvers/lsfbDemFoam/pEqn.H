@@ -42,8 +42,16 @@
 
             p.relax();
 
-            U = HbyA
-              + rAU*fvc::reconstruct((phiForces - pEqn.flux()/epsf)/rAUf);
+            // Cell-centred correction (as pimpleFoam): reconstructing the
+            // face fluxes instead is unstable on non-orthogonal O-grids
+            if (modelA)
+            {
+                U = HbyA + rAU*(Fexp - eps*fvc::grad(p));
+            }
+            else
+            {
+                U = HbyA + rAU*(Fexp - fvc::grad(p));
+            }
             U.correctBoundaryConditions();
         }
     }

@@ -652,6 +652,18 @@ Foam::lsfb::demCloud::demCloud(const fvMesh& mesh, const vector& g)
         }
     }
 
+    // OpenMP threads: settings/threads applies to every source (a restart
+    // or packed-bed file otherwise keeps the count it was written with)
+    {
+        const dictionary* sdPtr = dict_.findDict("settings");
+        label threads = 0;
+        if (sdPtr && sdPtr->readIfPresent("threads", threads) && threads > 0
+         && system_->threads() != threads)
+        {
+            system_->setThreads(int(threads));
+        }
+    }
+
     try
     {
         // Leave an exact restart untouched when nothing changes
@@ -930,7 +942,9 @@ void Foam::lsfb::demCloud::report(Ostream& os) const
 {
     const scalar tR = system_->rayleighTime();
     os  << "DEM: " << size() << " particles, d_mean " << dMean_ << " m, d_max "
-        << dMax_ << " m" << nl
+        << dMax_ << " m, " << system_->wallCount() << " walls, "
+        << system_->materialCount() << " materials, " << system_->threads()
+        << " thread(s)" << nl
         << "    dt_DEM " << timeStep_ << " s, Rayleigh time " << tR
         << " s, dt_DEM/t_R " << timeStep_/tR << nl
         << "    bed base (floating wall / bottom) z = " << bedBase_ << " m"
