@@ -562,7 +562,11 @@ void Foam::lsfb::demCoupling::evolve
         // Spread the source like the void fraction (see implicitDiffusion.H)
         smoothing_->smooth(Ksp_);
         smoothing_->smooth(Fexp_);
-        smoothing_->smooth(Fpf_);
+        if (mesh_.time().writeTime())
+        {
+            // Output only: smoothed when written
+            smoothing_->smooth(Fpf_);
+        }
     }
     Ksp_.correctBoundaryConditions();
     Fpf_.correctBoundaryConditions();
