@@ -46,5 +46,4 @@ enable_testing()
 find_package(GTest REQUIRED)
 add_subdirectory(test)
 
-find_package(benchmark QUIET)
 add_subdirectory(bench)

@@ -20,13 +20,18 @@
  *
  * Threads: thread t owns the rows [rowBegin[t], rowBegin[t+1]) (particles sorted along the
  * cells, so a contiguous slab of space). A pair whose partner j is in the same range is
- * accumulated directly; otherwise its reaction is deferred and applied after the loop in thread
- * order. The sum order is therefore fixed for a given thread count: results are deterministic.
+ * accumulated directly; otherwise its reaction is deferred and applied after a barrier, by the
+ * owner of j, in range order. The sum order is therefore fixed for a given thread count:
+ * results are deterministic. Pairs, walls, deferred reactions and the closing half kick share
+ * one parallel region per step (few barriers: robust on a loaded machine).
  */
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <memory>
 
 #include "SystemImpl.hpp"
 
@@ -34,8 +39,104 @@ namespace dem {
 
 namespace {
 
-template <bool kSingleMaterial, bool kRolling>
-void pairKernel(SystemImpl& s, double dt) {
+/// Contacts are processed in blocks: a scalar pass finds the touching pairs and gathers their
+/// data into structure-of-arrays buffers, a branch-free loop evaluates the law on the whole
+/// block (vectorised: SSE2 by default, AVX2/AVX-512 clones picked at run time), and a scalar
+/// pass scatters forces, torques and histories.
+constexpr int kBlock = 256;
+
+/// The law on one block (all arrays of length n). Inputs: separation d, relative velocity
+/// dv = v_i - v_j, lever sum a = R_i w_i + R_j w_j, relative spin dw = w_i - w_j, R_i + R_j,
+/// R*, m*, the stored tangential overlap h; per-pair constants either per contact or scalar.
+/// Outputs: force on i, torques on i and j, new overlap h, overlap ratio dn/(R_i + R_j).
+struct BlockIn {
+  double dx[kBlock], dy[kBlock], dz[kBlock];
+  double vx[kBlock], vy[kBlock], vz[kBlock];
+  double ax[kBlock], ay[kBlock], az[kBlock];
+  double wx[kBlock], wy[kBlock], wz[kBlock];
+  double hx[kBlock], hy[kBlock], hz[kBlock];
+  double rs[kBlock], rStar[kBlock], mStar[kBlock], ri[kBlock], rj[kBlock];
+  double kn[kBlock], kt[kBlock], gn[kBlock], gt[kBlock], mus[kBlock], mur[kBlock];
+};
+struct BlockOut {
+  double fx[kBlock], fy[kBlock], fz[kBlock];
+  double tix[kBlock], tiy[kBlock], tiz[kBlock];
+  double tjx[kBlock], tjy[kBlock], tjz[kBlock];
+  double ov[kBlock];
+};
+
+__attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4"))) void lawBlock(
+    int n, double dt, bool rolling, const BlockIn* __restrict in, BlockOut* __restrict out,
+    double* __restrict hx, double* __restrict hy, double* __restrict hz) {
+  for (int c = 0; c < n; ++c) {
+    const double dist2 = in->dx[c] * in->dx[c] + in->dy[c] * in->dy[c] + in->dz[c] * in->dz[c];
+    const double dist = std::sqrt(dist2);
+    const double inv = 1.0 / dist;
+    const double n0 = in->dx[c] * inv, n1 = in->dy[c] * inv, n2 = in->dz[c] * inv;
+    const double dn = in->rs[c] - dist;
+    const double a0 = in->ax[c], a1 = in->ay[c], a2 = in->az[c];
+    const double u0 = in->vx[c] + (a1 * n2 - a2 * n1);
+    const double u1 = in->vy[c] + (a2 * n0 - a0 * n2);
+    const double u2 = in->vz[c] + (a0 * n1 - a1 * n0);
+    const double vn = u0 * n0 + u1 * n1 + u2 * n2;
+    const double vt0 = u0 - vn * n0, vt1 = u1 - vn * n1, vt2 = u2 - vn * n2;
+    // Table 1 stiffness and damping
+    const double sq = std::sqrt(in->rStar[c] * dn);
+    const double q = std::sqrt(in->mStar[c] * sq);
+    const double kn = in->kn[c] * sq, kt = in->kt[c] * sq;
+    const double gn = in->gn[c] * q, gt = in->gt[c] * q;
+    const double fnMag = kn * dn + gn * vn;  // > 0: repulsive (eq. 4)
+    // tangential overlap: projected onto the current tangent plane, then integrated
+    const double hn = in->hx[c] * n0 + in->hy[c] * n1 + in->hz[c] * n2;
+    const double h0 = in->hx[c] - hn * n0 + vt0 * dt;
+    const double h1 = in->hy[c] - hn * n1 + vt1 * dt;
+    const double h2 = in->hz[c] - hn * n2 + vt2 * dt;
+    double ft0 = -kt * h0 - gt * vt0, ft1 = -kt * h1 - gt * vt1, ft2 = -kt * h2 - gt * vt2;
+    const double ftm2 = ft0 * ft0 + ft1 * ft1 + ft2 * ft2;
+    const double lim = in->mus[c] * std::fabs(fnMag);
+    const bool slide = ftm2 > lim * lim;  // Coulomb limit, eq. (5)
+    const double sc = slide ? lim / std::sqrt(slide ? ftm2 : 1.0) : 1.0;
+    ft0 *= sc;
+    ft1 *= sc;
+    ft2 *= sc;
+    const double ik = 1.0 / kt;
+    hx[c] = slide ? -(ft0 + gt * vt0) * ik : h0;
+    hy[c] = slide ? -(ft1 + gt * vt1) * ik : h1;
+    hz[c] = slide ? -(ft2 + gt * vt2) * ik : h2;
+    out->fx[c] = -fnMag * n0 + ft0;
+    out->fy[c] = -fnMag * n1 + ft1;
+    out->fz[c] = -fnMag * n2 + ft2;
+    // n x F_t (eq. 6)
+    const double c0 = n1 * ft2 - n2 * ft1, c1 = n2 * ft0 - n0 * ft2, c2 = n0 * ft1 - n1 * ft0;
+    double mr0 = 0, mr1 = 0, mr2 = 0;
+    if (rolling) {  // eq. (7), constant torque, w_r projected on the tangent plane
+      double wr0 = in->wx[c], wr1 = in->wy[c], wr2 = in->wz[c];
+      const double wn = wr0 * n0 + wr1 * n1 + wr2 * n2;
+      wr0 -= wn * n0;
+      wr1 -= wn * n1;
+      wr2 -= wn * n2;
+      const double wm2 = wr0 * wr0 + wr1 * wr1 + wr2 * wr2;
+      const bool spin = wm2 > 0.0;
+      const double scr =
+          spin ? -in->mur[c] * kn * dn * in->rStar[c] / std::sqrt(spin ? wm2 : 1.0) : 0.0;
+      mr0 = scr * wr0;
+      mr1 = scr * wr1;
+      mr2 = scr * wr2;
+    }
+    const double ri = in->ri[c], rj = in->rj[c];
+    out->tix[c] = ri * c0 + mr0;
+    out->tiy[c] = ri * c1 + mr1;
+    out->tiz[c] = ri * c2 + mr2;
+    out->tjx[c] = rj * c0 - mr0;
+    out->tjy[c] = rj * c1 - mr1;
+    out->tjz[c] = rj * c2 - mr2;
+    out->ov[c] = dn / in->rs[c];
+  }
+}
+
+/// Pairs of the rows of one thread range. Reactions on particles of later ranges are deferred.
+template <bool kSingleMaterial, bool kMono>
+void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, double& maxOvOut) {
   const double* X = s.x[0].data();
   const double* V = s.v[0].data();
   const double* W = s.w[0].data();
@@ -48,162 +149,230 @@ void pairKernel(SystemImpl& s, double dt) {
   int* cc = s.contactCount.data();
   const int* start = s.nbrStart.data();
   const int* J = s.nbrJ.data();
+  const int* inner = s.innerStart.data();
+  const int* innerK = s.innerK.data();
   const std::size_t nm = s.materials.size();
-  const PairConstants pc0 = s.pairTable[0];
   const PairConstants* table = s.pairTable.data();
-  std::size_t contacts = 0;
-  double maxOv = 0;
-
-#pragma omp parallel num_threads(s.nThreads) reduction(+ : contacts) reduction(max : maxOv)
-  {
-    const int tid = omp_get_thread_num();
-    const int b0 = s.rowBegin[tid], b1 = s.rowBegin[tid + 1];
-    std::vector<Deferred>& def = s.deferred[tid];
-    def.clear();
-    for (int i = b0; i < b1; ++i) {
-      const double xi0 = X[3 * i], xi1 = X[3 * i + 1], xi2 = X[3 * i + 2];
-      const double vi0 = V[3 * i], vi1 = V[3 * i + 1], vi2 = V[3 * i + 2];
-      const double wi0 = W[3 * i], wi1 = W[3 * i + 1], wi2 = W[3 * i + 2];
-      const double ri = R[i], mi = M[i];
-      double fi0 = 0, fi1 = 0, fi2 = 0, ti0 = 0, ti1 = 0, ti2 = 0;
-      int ci = 0;
-      for (int k = start[i]; k < start[i + 1]; ++k) {
-        const int j = J[k];
-        double* h = H + 3 * k;
-        const double d0 = X[3 * j] - xi0, d1 = X[3 * j + 1] - xi1, d2 = X[3 * j + 2] - xi2;
-        const double dist2 = d0 * d0 + d1 * d1 + d2 * d2;
-        const double rj = R[j];
-        const double rs = ri + rj;
-        if (dist2 >= rs * rs || dist2 <= 0.0) {
-          if (h[0] != 0.0 || h[1] != 0.0 || h[2] != 0.0) h[0] = h[1] = h[2] = 0.0;
-          continue;
-        }
-        const PairConstants& pc = kSingleMaterial ? pc0 : table[mat[i] * nm + mat[j]];
-        const double dist = std::sqrt(dist2);
-        const double invDist = 1.0 / dist;
-        const double n0 = d0 * invDist, n1 = d1 * invDist, n2 = d2 * invDist;
-        const double dn = rs - dist;
-        const double mj = M[j];
-        const double rStar = ri * rj / rs;
-        const double mStar = mi * mj / (mi + mj);
-        // relative velocity of i with respect to j at the contact point
-        const double a0 = ri * wi0 + rj * W[3 * j];
-        const double a1 = ri * wi1 + rj * W[3 * j + 1];
-        const double a2 = ri * wi2 + rj * W[3 * j + 2];
-        const double u0 = vi0 - V[3 * j] + (a1 * n2 - a2 * n1);
-        const double u1 = vi1 - V[3 * j + 1] + (a2 * n0 - a0 * n2);
-        const double u2 = vi2 - V[3 * j + 2] + (a0 * n1 - a1 * n0);
-        const double vn = u0 * n0 + u1 * n1 + u2 * n2;
-        const double vt0 = u0 - vn * n0, vt1 = u1 - vn * n1, vt2 = u2 - vn * n2;
-        // Table 1 stiffness and damping
-        const double sq = std::sqrt(rStar * dn);
-        const double q = std::sqrt(mStar * sq);
-        const double kn = pc.knFactor * sq, kt = pc.ktFactor * sq;
-        const double gn = pc.gnFactor * q, gt = pc.gtFactor * q;
-        const double fnMag = kn * dn + gn * vn;  // > 0: repulsive
-        // tangential overlap: project onto the current tangent plane, then integrate
-        const double hn = h[0] * n0 + h[1] * n1 + h[2] * n2;
-        double h0 = h[0] - hn * n0 + vt0 * dt;
-        double h1 = h[1] - hn * n1 + vt1 * dt;
-        double h2 = h[2] - hn * n2 + vt2 * dt;
-        double ft0 = -kt * h0 - gt * vt0, ft1 = -kt * h1 - gt * vt1, ft2 = -kt * h2 - gt * vt2;
-        const double ft2sum = ft0 * ft0 + ft1 * ft1 + ft2 * ft2;
-        const double lim = pc.muS * std::fabs(fnMag);
-        if (ft2sum > lim * lim) {  // Coulomb limit, eq. (5)
-          const double sc = lim / std::sqrt(ft2sum);
-          ft0 *= sc;
-          ft1 *= sc;
-          ft2 *= sc;
-          const double ik = 1.0 / kt;
-          h0 = -(ft0 + gt * vt0) * ik;
-          h1 = -(ft1 + gt * vt1) * ik;
-          h2 = -(ft2 + gt * vt2) * ik;
-        }
-        h[0] = h0;
-        h[1] = h1;
-        h[2] = h2;
-        const double F0 = -fnMag * n0 + ft0, F1 = -fnMag * n1 + ft1, F2 = -fnMag * n2 + ft2;
-        // n x F_t (eq. 6)
-        const double c0 = n1 * ft2 - n2 * ft1, c1 = n2 * ft0 - n0 * ft2, c2 = n0 * ft1 - n1 * ft0;
-        double mr0 = 0, mr1 = 0, mr2 = 0;
-        if (kRolling) {  // eq. (7), constant torque
-          double wr0 = wi0 - W[3 * j], wr1 = wi1 - W[3 * j + 1], wr2 = wi2 - W[3 * j + 2];
-          const double wn = wr0 * n0 + wr1 * n1 + wr2 * n2;
-          wr0 -= wn * n0;
-          wr1 -= wn * n1;
-          wr2 -= wn * n2;
-          const double wm2 = wr0 * wr0 + wr1 * wr1 + wr2 * wr2;
-          if (wm2 > 0.0) {
-            const double sc = -pc.muR * kn * dn * rStar / std::sqrt(wm2);
-            mr0 = sc * wr0;
-            mr1 = sc * wr1;
-            mr2 = sc * wr2;
-          }
-        }
-        fi0 += F0;
-        fi1 += F1;
-        fi2 += F2;
-        ti0 += ri * c0 + mr0;
-        ti1 += ri * c1 + mr1;
-        ti2 += ri * c2 + mr2;
-        ++ci;
-        const double tj0 = rj * c0 - mr0, tj1 = rj * c1 - mr1, tj2 = rj * c2 - mr2;
-        if (j < b1) {
-          F[3 * j] -= F0;
-          F[3 * j + 1] -= F1;
-          F[3 * j + 2] -= F2;
-          T[3 * j] += tj0;
-          T[3 * j + 1] += tj1;
-          T[3 * j + 2] += tj2;
-          ++cc[j];
-        } else {
-          def.push_back(Deferred{j, {-F0, -F1, -F2}, {tj0, tj1, tj2}});
-        }
-        ++contacts;
-        maxOv = std::max(maxOv, dn / rs);
-      }
-      F[3 * i] += fi0;
-      F[3 * i + 1] += fi1;
-      F[3 * i + 2] += fi2;
-      T[3 * i] += ti0;
-      T[3 * i + 1] += ti1;
-      T[3 * i + 2] += ti2;
-      cc[i] += ci;
+  const bool rolling = s.settings.rollingModel == "constantTorque";
+  const double rStar0 = 0.5 * s.monoRadius, mStar0 = 0.5 * s.monoMass;
+  SystemImpl::PairScratch& ps = s.pairScratch[range];
+  if (!ps.in) {
+    ps.in = std::make_unique<BlockIn>();
+    ps.out = std::make_unique<BlockOut>();
+  }
+  BlockIn& in = *static_cast<BlockIn*>(ps.in.get());
+  BlockOut& out = *static_cast<BlockOut*>(ps.out.get());
+  int* ci = ps.ci;
+  int* cj = ps.cj;
+  int* ck = ps.ck;
+  double hnx[kBlock], hny[kBlock], hnz[kBlock];
+  if (kSingleMaterial) {
+    const PairConstants& pc = table[s.monoMaterial * nm + s.monoMaterial];
+    for (int c = 0; c < kBlock; ++c) {
+      in.kn[c] = pc.knFactor;
+      in.kt[c] = pc.ktFactor;
+      in.gn[c] = pc.gnFactor;
+      in.gt[c] = pc.gtFactor;
+      in.mus[c] = pc.muS;
+      in.mur[c] = pc.muR;
     }
   }
-  // reactions on particles of later ranges, in thread order (deterministic)
-  for (int tid = 0; tid < s.nThreads; ++tid)
-    for (const Deferred& d : s.deferred[tid]) {
+  if (kMono)
+    for (int c = 0; c < kBlock; ++c) {
+      in.rs[c] = 2 * s.monoRadius;
+      in.rStar[c] = rStar0;
+      in.mStar[c] = mStar0;
+      in.ri[c] = in.rj[c] = s.monoRadius;
+    }
+  std::size_t contacts = 0;
+  double maxOv = 0;
+  const int b0 = s.rowBegin[range], b1 = s.rowBegin[range + 1];
+  std::vector<Deferred>& def = s.deferred[range];
+  def.clear();
+  int nc = 0;
+  std::vector<int>& rowTouch = ps.rowTouch;
+  if (rowTouch.size() < std::size_t(s.maxRow)) rowTouch.resize(s.maxRow);
+  (void)start;
+  auto flush = [&]() {
+    lawBlock(nc, dt, rolling, &in, &out, hnx, hny, hnz);
+    for (int c = 0; c < nc; ++c) {
+      const int i = ci[c], j = cj[c];
+      double* h = H + 3 * ck[c];
+      h[0] = hnx[c];
+      h[1] = hny[c];
+      h[2] = hnz[c];
+      F[3 * i] += out.fx[c];
+      F[3 * i + 1] += out.fy[c];
+      F[3 * i + 2] += out.fz[c];
+      T[3 * i] += out.tix[c];
+      T[3 * i + 1] += out.tiy[c];
+      T[3 * i + 2] += out.tiz[c];
+      ++cc[i];
+      if (j < b1) {
+        F[3 * j] -= out.fx[c];
+        F[3 * j + 1] -= out.fy[c];
+        F[3 * j + 2] -= out.fz[c];
+        T[3 * j] += out.tjx[c];
+        T[3 * j + 1] += out.tjy[c];
+        T[3 * j + 2] += out.tjz[c];
+        ++cc[j];
+      } else {
+        def.push_back(Deferred{
+            j, {-out.fx[c], -out.fy[c], -out.fz[c]}, {out.tjx[c], out.tjy[c], out.tjz[c]}});
+      }
+      maxOv = std::max(maxOv, out.ov[c]);
+    }
+    contacts += std::size_t(nc);
+    nc = 0;
+  };
+  for (int i = b0; i < b1; ++i) {
+    const double xi0 = X[3 * i], xi1 = X[3 * i + 1], xi2 = X[3 * i + 2];
+    const double vi0 = V[3 * i], vi1 = V[3 * i + 1], vi2 = V[3 * i + 2];
+    const double wi0 = W[3 * i], wi1 = W[3 * i + 1], wi2 = W[3 * i + 2];
+    const double ri = R[i], mi = M[i];
+    // pass 1, branch-free: which neighbours touch (about half the list: a branch here would be
+    // unpredictable); a pair that does not touch loses its history
+    int nt = 0;
+    for (int e = inner[i]; e < inner[i + 1]; ++e) {
+      const int k = innerK[e];
+      const int j = J[k];
+      const double d0 = X[3 * j] - xi0, d1 = X[3 * j + 1] - xi1, d2 = X[3 * j + 2] - xi2;
+      const double dist2 = d0 * d0 + d1 * d1 + d2 * d2;
+      const double rs = ri + (kMono ? ri : R[j]);
+      const bool touch = (dist2 < rs * rs) & (dist2 > 0.0);
+      double* h = H + 3 * k;
+      h[0] = touch ? h[0] : 0.0;
+      h[1] = touch ? h[1] : 0.0;
+      h[2] = touch ? h[2] : 0.0;
+      rowTouch[nt] = k;
+      nt += touch;
+    }
+    // pass 2: gather the touching pairs into the block
+    for (int q = 0; q < nt; ++q) {
+      const int k = rowTouch[q];
+      const int j = J[k];
+      const double rj = kMono ? ri : R[j];
+      const double* h = H + 3 * k;
+      in.dx[nc] = X[3 * j] - xi0;
+      in.dy[nc] = X[3 * j + 1] - xi1;
+      in.dz[nc] = X[3 * j + 2] - xi2;
+      in.vx[nc] = vi0 - V[3 * j];
+      in.vy[nc] = vi1 - V[3 * j + 1];
+      in.vz[nc] = vi2 - V[3 * j + 2];
+      in.ax[nc] = ri * wi0 + rj * W[3 * j];
+      in.ay[nc] = ri * wi1 + rj * W[3 * j + 1];
+      in.az[nc] = ri * wi2 + rj * W[3 * j + 2];
+      in.wx[nc] = wi0 - W[3 * j];
+      in.wy[nc] = wi1 - W[3 * j + 1];
+      in.wz[nc] = wi2 - W[3 * j + 2];
+      in.hx[nc] = h[0];
+      in.hy[nc] = h[1];
+      in.hz[nc] = h[2];
+      if (!kMono) {
+        const double rs = ri + rj;
+        in.rs[nc] = rs;
+        in.rStar[nc] = ri * rj / rs;
+        in.mStar[nc] = mi * M[j] / (mi + M[j]);
+        in.ri[nc] = ri;
+        in.rj[nc] = rj;
+      }
+      if (!kSingleMaterial) {
+        const PairConstants& pc = table[mat[i] * nm + mat[j]];
+        in.kn[nc] = pc.knFactor;
+        in.kt[nc] = pc.ktFactor;
+        in.gn[nc] = pc.gnFactor;
+        in.gt[nc] = pc.gtFactor;
+        in.mus[nc] = pc.muS;
+        in.mur[nc] = pc.muR;
+      }
+      ci[nc] = i;
+      cj[nc] = j;
+      ck[nc] = k;
+      if (++nc == kBlock) flush();
+    }
+  }
+  if (nc) flush();
+  contactsOut = contacts;
+  maxOvOut = maxOv;
+}
+
+}  // namespace
+
+void SystemImpl::pairRange(int range, double dt, std::size_t& contacts, double& maxOv) {
+  contacts = 0;
+  maxOv = 0;
+  if (nbrJ.empty()) return;
+  const bool single = monoMaterial >= 0;
+  const bool rolling = settings.rollingModel == "constantTorque";
+  // the law is chosen here once per range and step; the pair loop has no run-time switch
+  if (mono && single)
+    pairKernel<true, true>(*this, range, dt, contacts, maxOv);
+  else if (single)
+    pairKernel<true, false>(*this, range, dt, contacts, maxOv);
+  else if (mono)
+    pairKernel<false, true>(*this, range, dt, contacts, maxOv);
+  else
+    pairKernel<false, false>(*this, range, dt, contacts, maxOv);
+  (void)rolling;
+}
+
+void SystemImpl::applyDeferred(int range) {
+  // reactions computed by earlier ranges on this range's particles, in range order
+  const int b0 = rowBegin[range], b1 = rowBegin[range + 1];
+  double* F = f[0].data();
+  double* T = t[0].data();
+  for (int src = 0; src < range; ++src)
+    for (const Deferred& d : deferred[src]) {
+      if (d.j < b0 || d.j >= b1) continue;
       F[3 * d.j] += d.f[0];
       F[3 * d.j + 1] += d.f[1];
       F[3 * d.j + 2] += d.f[2];
       T[3 * d.j] += d.t[0];
       T[3 * d.j + 1] += d.t[1];
       T[3 * d.j + 2] += d.t[2];
-      ++cc[d.j];
+      ++contactCount[d.j];
     }
-  s.stats.contacts = contacts;
-  s.stats.maxOverlapRatio = std::max(s.stats.maxOverlapRatio, maxOv);
 }
 
-}  // namespace
-
-void SystemImpl::pairForces(double dt) {
-  if (size() < 2 || nbrJ.empty()) {
-    stats.contacts = 0;
-    return;
+double SystemImpl::forces(double dtHistory, bool kick) {
+  // One parallel region: pairs and walls of each thread's range, a barrier, the deferred
+  // reactions and (optionally) the closing half kick of the same range.
+  const int nr = nThreads;
+  std::vector<std::size_t> pc(nr, 0), wc(nr, 0);
+  std::vector<double> po(nr, 0), wo(nr, 0);
+  double tPairs = 0, tWalls = 0;
+#pragma omp parallel num_threads(nr)
+  {
+    const int tid = omp_get_thread_num(), nth = omp_get_num_threads();
+    auto c0 = std::chrono::steady_clock::now();
+    for (int rg = tid; rg < nr; rg += nth) pairRange(rg, dtHistory, pc[rg], po[rg]);
+    auto c1 = std::chrono::steady_clock::now();
+    for (int rg = tid; rg < nr; rg += nth) wallRange(rg, dtHistory, wc[rg], wo[rg]);
+    auto c2 = std::chrono::steady_clock::now();
+    if (tid == 0) {
+      tPairs = std::chrono::duration<double>(c1 - c0).count();
+      tWalls = std::chrono::duration<double>(c2 - c1).count();
+    }
+    if (nr > 1) {
+#pragma omp barrier
+    }
+    double dummy = 0, dummy2 = 0;
+    for (int rg = tid; rg < nr; rg += nth) {
+      applyDeferred(rg);
+      if (kick) kickRange(rg, false, dummy, dummy2);
+    }
   }
-  const bool single = materials.size() == 1;
-  const bool rolling = settings.rollingModel == "constantTorque";
-  // the law is chosen here once per step; the loops themselves have no run-time switch per pair
-  if (single && rolling)
-    pairKernel<true, true>(*this, dt);
-  else if (single)
-    pairKernel<true, false>(*this, dt);
-  else if (rolling)
-    pairKernel<false, true>(*this, dt);
-  else
-    pairKernel<false, false>(*this, dt);
+  timings.pairs += tPairs;
+  timings.walls += tWalls;
+  stats.contacts = 0;
+  stats.wallContacts = 0;
+  stats.maxOverlapRatio = 0;
+  for (int rg = 0; rg < nr; ++rg) {
+    stats.contacts += pc[rg];
+    stats.wallContacts += wc[rg];
+    stats.maxOverlapRatio = std::max(stats.maxOverlapRatio, std::max(po[rg], wo[rg]));
+  }
+  return tPairs + tWalls;
 }
 
 double SystemImpl::pairElasticEnergy() const {

@@ -6,6 +6,9 @@
  *
  * The list is rebuilt only when some particle has moved more than half the skin since the last
  * build (Integrator.cpp), so every pair that can touch before the next build is in the list.
+ * An inner list (the entries within R_i + R_j + innerSkin, a few % of d) is drawn from it the
+ * same way; the contact loop scans only the inner list. Contacts are still visited in the order
+ * of the Verlet list, so the inner list changes the cost, never the result.
  */
 #include <omp.h>
 
@@ -76,6 +79,8 @@ void SystemImpl::rebuildNeighbours() {
   nbrStart.assign(n + 1, 0);
   for (int i = 0; i < n; ++i) nbrStart[i + 1] = nbrStart[i] + count[i + 1];
   nbrJ.assign(nbrStart[n], 0);
+  maxRow = 0;
+  for (int i = 0; i < n; ++i) maxRow = std::max(maxRow, count[i + 1]);
   nbrHist.assign(nbrStart[n], Vec3::Zero());
 #pragma omp parallel for schedule(static) num_threads(nThreads)
   for (int i = 0; i < n; ++i) {
@@ -97,13 +102,53 @@ void SystemImpl::rebuildNeighbours() {
   }
 
   xRef = x;
+  mono = n > 0;
+  monoRadius = n > 0 ? r[0] : 0;
+  monoMass = n > 0 ? m[0] : 0;
+  for (int i = 0; i < n && mono; ++i) mono = r[i] == monoRadius && m[i] == monoMass;
+  monoMaterial = n > 0 ? mat[0] : -1;
+  for (int i = 0; i < n && monoMaterial >= 0; ++i)
+    if (mat[i] != monoMaterial) monoMaterial = -1;
   buildWallNearLists();
   partitionRows();
   listValid = true;
+  innerValid = false;
   ++stats.neighbourRebuilds;
 }
 
+void SystemImpl::rebuildInner() {
+  const int n = int(size());
+  double rmax = 0;
+  for (double ri : r) rmax = std::max(rmax, ri);
+  innerSkin = std::min(settings.innerSkinFraction, settings.skinFraction) * 2 * rmax;
+  auto keep = [&](int i, int k) {
+    const int j = nbrJ[k];
+    const double cut = r[i] + r[j] + innerSkin;
+    return (x[j] - x[i]).squaredNorm() < cut * cut;
+  };
+  std::vector<int> count(n + 1, 0);
+#pragma omp parallel for schedule(static) num_threads(nThreads)
+  for (int i = 0; i < n; ++i) {
+    int c = 0;
+    for (int k = nbrStart[i]; k < nbrStart[i + 1]; ++k) c += keep(i, k);
+    count[i + 1] = c;
+  }
+  innerStart.assign(n + 1, 0);
+  for (int i = 0; i < n; ++i) innerStart[i + 1] = innerStart[i] + count[i + 1];
+  innerK.resize(innerStart[n]);
+#pragma omp parallel for schedule(static) num_threads(nThreads)
+  for (int i = 0; i < n; ++i) {
+    int q = innerStart[i];
+    for (int k = nbrStart[i]; k < nbrStart[i + 1]; ++k)
+      if (keep(i, k)) innerK[q++] = k;
+  }
+  xInner = x;
+  innerValid = true;
+}
+
 void SystemImpl::partitionRows() {
+  deferred.resize(nThreads);
+  pairScratch.resize(nThreads);
   const int n = int(size());
   rowBegin.assign(nThreads + 1, n);
   rowBegin[0] = 0;

@@ -221,7 +221,12 @@ double settle(System& sys, const SettleOptions& o) {
     const long long k = std::min(chunk, maxSteps - done);
     sys.advance(double(k) * dt);
     done += k;
-    if (sys.kineticEnergy() / double(n) < threshold) break;
+    // translational energy: the constant-torque rolling model (eq. 7) flips its torque every
+    // step once a contact stops rolling, leaving a rotational chatter of ~1e-16 J per particle
+    double ke = 0;
+    for (std::size_t i = 0; i < sys.size(); ++i)
+      ke += 0.5 * sys.masses()[i] * sys.velocities()[i].squaredNorm();
+    if (ke / double(n) < threshold) break;
   }
   if (o.dampingTime > 0) {
     for (std::size_t i = 0; i < sys.size(); ++i) {

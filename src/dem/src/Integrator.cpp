@@ -17,6 +17,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "SystemImpl.hpp"
@@ -60,21 +61,22 @@ void SystemImpl::resetForces() {
   }
 }
 
-void SystemImpl::computeForces(double dtHistory) {
-  stats.maxOverlapRatio = 0;
-  pairForces(dtHistory);
-  wallForces(dtHistory);
+namespace {
+using Clock = std::chrono::steady_clock;
+inline double since(Clock::time_point& t0) {
+  const Clock::time_point t1 = Clock::now();
+  const double s = std::chrono::duration<double>(t1 - t0).count();
+  t0 = t1;
+  return s;
 }
+}  // namespace
 
 template <bool kDrag>
-static void kick(SystemImpl& s, bool drift) {
-  const int n = int(s.size());
+static void kickT(SystemImpl& s, int i0, int i1, bool drift, double& disp2, double& dispIn2) {
   const double dt = s.settings.timeStep;
   const double h = 0.5 * dt;
   const Vec3 g = s.settings.gravity;
-  double disp2 = 0;
-#pragma omp parallel for schedule(static) num_threads(s.nThreads) reduction(max : disp2)
-  for (int i = 0; i < n; ++i) {
+  for (int i = i0; i < i1; ++i) {
     const Vec3 a = s.f[i] * s.invM[i];
     if (kDrag) {
       const double b = s.beta[i] * s.invM[i];
@@ -89,33 +91,48 @@ static void kick(SystemImpl& s, bool drift) {
     if (drift) {
       s.x[i] += dt * s.v[i];
       disp2 = std::max(disp2, (s.x[i] - s.xRef[i]).squaredNorm());
+      dispIn2 = std::max(dispIn2, (s.x[i] - s.xInner[i]).squaredNorm());
       s.f[i] = s.m[i] * g + s.fExt[i];
       s.t[i] = s.tExt[i];
       s.contactCount[i] = 0;
     }
   }
-  if (drift) s.lastDisp2 = disp2;
+}
+
+void SystemImpl::kickRange(int range, bool drift, double& disp2, double& dispIn2) {
+  const int i0 = rowBegin[range], i1 = rowBegin[range + 1];
+  if (hasDrag)
+    kickT<true>(*this, i0, i1, drift, disp2, dispIn2);
+  else
+    kickT<false>(*this, i0, i1, drift, disp2, dispIn2);
 }
 
 void SystemImpl::stepOnce() {
   const double dt = settings.timeStep;
   if (!listValid) rebuildNeighbours();
+  if (!innerValid) rebuildInner();
   if (!forcesValid) {
     // set-up force evaluation: the histories are not advanced (as LIGGGHTS' setup)
     resetForces();
-    computeForces(0.0);
+    forces(0.0, false);
     forcesValid = true;
   }
-  if (hasDrag)
-    kick<true>(*this, true);
-  else
-    kick<false>(*this, true);
+  Clock::time_point t0 = Clock::now();
+  double disp2 = 0, dispIn2 = 0;
+  const int nr = nThreads;
+#pragma omp parallel num_threads(nr) reduction(max : disp2, dispIn2)
+  {
+    const int tid = omp_get_thread_num(), nth = omp_get_num_threads();
+    for (int rg = tid; rg < nr; rg += nth) kickRange(rg, true, disp2, dispIn2);
+  }
+  lastDisp2 = disp2;
+  lastDispInner2 = dispIn2;
+  timings.integrate += since(t0);
   if (lastDisp2 > 0.25 * skin * skin) rebuildNeighbours();
-  computeForces(dt);
-  if (hasDrag)
-    kick<true>(*this, false);
-  else
-    kick<false>(*this, false);
+  if (!innerValid || lastDispInner2 > 0.25 * innerSkin * innerSkin) rebuildInner();
+  timings.neighbour += since(t0);
+  const double inForces = forces(dt, true);  // contact forces and the closing half kick
+  timings.integrate += since(t0) - inForces;
   ++stats.steps;
   stats.time += dt;
 }

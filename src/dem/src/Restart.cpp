@@ -8,6 +8,7 @@
  * Format: "LSFBDEM\0", uint32 version, then the fields in the order of serialise() below, in the
  * machine's native byte order (little-endian on every supported platform).
  */
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -20,7 +21,7 @@ namespace dem {
 namespace {
 
 constexpr char kMagic[8] = {'L', 'S', 'F', 'B', 'D', 'E', 'M', '\0'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
 
 struct Writer {
   std::ofstream& o;
@@ -86,6 +87,7 @@ void serialise(IO& io, S& s) {
   io.v3(st.gravity);
   io.pod(st.rayleighFraction);
   io.pod(st.skinFraction);
+  io.pod(st.innerSkinFraction);
   io.pod(st.reorderEvery);
   io.pod(st.threads);
   io.str(st.contactModel);
@@ -201,6 +203,18 @@ System System::readRestart(const std::string& path) {
   s.updatePairTable();
   if (s.nbrStart.size() != s.x.size() + 1) s.listValid = false;
   if (s.listValid) s.partitionRows();
+  const std::size_t n = s.x.size();
+  s.maxRow = 0;
+  for (std::size_t i = 0; i + 1 < s.nbrStart.size(); ++i)
+    s.maxRow = std::max(s.maxRow, s.nbrStart[i + 1] - s.nbrStart[i]);
+  s.mono = n > 0;
+  s.monoRadius = n ? s.r[0] : 0;
+  s.monoMass = n ? s.m[0] : 0;
+  for (std::size_t i = 0; i < n && s.mono; ++i)
+    s.mono = s.r[i] == s.monoRadius && s.m[i] == s.monoMass;
+  s.monoMaterial = n ? s.mat[0] : -1;
+  for (std::size_t i = 0; i < n && s.monoMaterial >= 0; ++i)
+    if (s.mat[i] != s.monoMaterial) s.monoMaterial = -1;
   return sys;
 }
 

@@ -330,6 +330,14 @@ double System::maxSafeTimeStep() const { return impl_->maxSafeTimeStep(); }
 const Stats& System::stats() const { return impl_->stats; }
 const Settings& System::settings() const { return impl_->settings; }
 int System::threads() const { return impl_->nThreads; }
+void System::setThreads(int n) {
+  if (n < 1) throw Error("setThreads: need at least 1 thread, got " + std::to_string(n));
+  impl_->nThreads = n;
+  impl_->settings.threads = n;
+  impl_->deferred.assign(n, {});
+  if (impl_->listValid) impl_->partitionRows();
+}
+const Timings& System::timings() const { return impl_->timings; }
 int System::wallCount() const { return int(impl_->walls.size()); }
 
 double System::kineticEnergy() const {

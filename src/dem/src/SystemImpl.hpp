@@ -18,6 +18,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -111,16 +112,34 @@ class SystemImpl {
   std::vector<int> nbrJ;
   std::vector<Vec3> nbrHist;  ///< tangential overlap of i relative to j (eq. 4, 5)
   std::vector<int> rowBegin;  ///< thread t owns rows [rowBegin[t], rowBegin[t+1])
+  /// inner list: the entries k of the Verlet list whose pair is within R_i + R_j + innerSkin
+  std::vector<int> innerStart, innerK;
+  std::vector<Vec3> xInner;  ///< positions at the last inner build
+  bool innerValid = false;
+  double innerSkin = 0;
+  double lastDispInner2 = 0;
   bool listValid = false;
   double skin = 0;
+  bool mono = false;  ///< all particles of one radius and mass (set at each build)
+  double monoRadius = 0, monoMass = 0;
+  int monoMaterial = -1;  ///< the one material of all particles, -1 if several
   std::uint64_t rebuildsSinceReorder = 0;
 
   // ---- bookkeeping ----------------------------------------------------------------------------
   Stats stats;
+  Timings timings;
   bool forcesValid = false;  ///< f, t hold the forces at the current positions
   mutable bool setUpChecked = false;
   int nThreads = 1;
   std::vector<std::vector<Deferred>> deferred;  ///< per thread (scratch, not state)
+  /// per thread: the contact block buffers of ContactForce.cpp (scratch, not state)
+  struct PairScratch {
+    std::shared_ptr<void> in, out;
+    int ci[256], cj[256], ck[256];
+    std::vector<int> rowTouch;
+  };
+  int maxRow = 0;  ///< longest neighbour row
+  std::vector<PairScratch> pairScratch;
 
   // ---- operations ----------------------------------------------------------------------------
   std::size_t size() const { return x.size(); }
@@ -136,6 +155,7 @@ class SystemImpl {
   void checkSetUp() const;
   void invalidate() {
     listValid = false;
+    innerValid = false;
     forcesValid = false;
     setUpChecked = false;
   }
@@ -148,22 +168,27 @@ class SystemImpl {
 
   // FineSearch.cpp
   void rebuildNeighbours();
+  void rebuildInner();
   void buildWallNearLists();
   void partitionRows();
 
   // ContactForce.cpp
-  void pairForces(double dt);
+  /// Pairs, walls, deferred reactions and (kick) the closing half kick, one parallel region.
+  /// @return seconds of thread 0 in pairs + walls (profile)
+  double forces(double dtHistory, bool kick);
+  void pairRange(int range, double dt, std::size_t& contacts, double& maxOv);
+  void applyDeferred(int range);
   double pairElasticEnergy() const;
 
   // Walls.cpp
-  void wallForces(double dt);
+  void wallRange(int range, double dt, std::size_t& contacts, double& maxOv);
   double wallElasticEnergy() const;
   void checkWalls() const;
 
   // Integrator.cpp
   void prepareDrag();
   void resetForces();
-  void computeForces(double dtHistory);
+  void kickRange(int range, bool drift, double& disp2, double& dispInner2);
   void stepOnce();
   void advance(double dtOuter);
   double maxDisplacement2() const;

@@ -7,7 +7,8 @@
  * Table 1) with the wall's own material in the mixing rules, R* = R_particle, m* = m_particle and
  * a wall at rest. The tangential overlap is stored per particle per wall. An STL wall gives at
  * most one contact per particle: the closest point of the surface (no double counting at edges
- * and vertices); it is two-sided.
+ * and vertices); it is two-sided. Each thread handles the near-list entries of its own row range
+ * (SystemImpl::forces in ContactForce.cpp).
  */
 #include <omp.h>
 
@@ -70,15 +71,10 @@ inline void wallGeometry(const Wall& wl, const SystemImpl& s, int k, int i, doub
 }
 
 template <bool kRolling>
-void wallKernel(SystemImpl& s, Wall& wl, double dt, std::size_t& contacts, double& maxOv) {
+void wallKernel(SystemImpl& s, Wall& wl, int k0, int k1, double dt, std::size_t& cnt, double& mo) {
   const PairConstants* table = s.pairTable.data();
   const std::size_t nm = s.materials.size();
-  const int nNear = int(wl.near.size());
-  std::size_t cnt = 0;
-  double mo = 0;
-#pragma omp parallel for schedule(static) num_threads(s.nThreads) reduction(+ : cnt) \
-    reduction(max : mo)
-  for (int k = 0; k < nNear; ++k) {
+  for (int k = k0; k < k1; ++k) {
     const int i = wl.near[k];
     double dn;
     Vec3 n;
@@ -119,25 +115,24 @@ void wallKernel(SystemImpl& s, Wall& wl, double dt, std::size_t& contacts, doubl
     ++cnt;
     mo = std::max(mo, dn / (2 * ri));
   }
-  contacts += cnt;
-  maxOv = std::max(maxOv, mo);
 }
 
 }  // namespace
 
-void SystemImpl::wallForces(double dt) {
-  std::size_t contacts = 0;
-  double maxOv = 0;
+void SystemImpl::wallRange(int range, double dt, std::size_t& contacts, double& maxOv) {
+  // the near-lists are sorted by particle: this range's entries are one contiguous block
+  contacts = 0;
+  maxOv = 0;
+  const int b0 = rowBegin[range], b1 = rowBegin[range + 1];
   const bool rolling = settings.rollingModel == "constantTorque";
-  // walls one after the other (a particle appears once per wall list): no write conflicts
   for (auto& wl : walls) {
+    const int k0 = int(std::lower_bound(wl.near.begin(), wl.near.end(), b0) - wl.near.begin());
+    const int k1 = int(std::lower_bound(wl.near.begin(), wl.near.end(), b1) - wl.near.begin());
     if (rolling)
-      wallKernel<true>(*this, wl, dt, contacts, maxOv);
+      wallKernel<true>(*this, wl, k0, k1, dt, contacts, maxOv);
     else
-      wallKernel<false>(*this, wl, dt, contacts, maxOv);
+      wallKernel<false>(*this, wl, k0, k1, dt, contacts, maxOv);
   }
-  stats.wallContacts = contacts;
-  stats.maxOverlapRatio = std::max(stats.maxOverlapRatio, maxOv);
 }
 
 double SystemImpl::wallElasticEnergy() const {

@@ -42,6 +42,7 @@ inline double dampedDurationRatio(double e) {
   std::abort();
 }
 
+/// Threads of a test: DEM_TEST_THREADS if set, else the test's own choice.
 inline int envThreads(int fallback = 1) {
   const char* s = std::getenv("DEM_TEST_THREADS");
   return s ? std::atoi(s) : fallback;

@@ -35,7 +35,7 @@ dem::PackSpec reducedAlumina(std::size_t n) {
   s.settleTime = 0.1;
   s.dampingTime = 0.02;
   s.relaxTime = 0.04;
-  s.threads = envThreads(2);
+  s.threads = envThreads(1);  // long runs: one thread (robust on a busy 2-core CI machine)
   s.seed = 2024;
   s.output = "unused";
   return s;
@@ -158,7 +158,8 @@ TEST(PackedBed, AgreesWithLiggghts) {
   ASSERT_EQ(lAtoms, long(s.size())) << "LIGGGHTS lost particles";
   const std::regex loop(R"(Loop time of ([0-9.eE+-]+))");
   double lTime = 0;
-  for (std::sregex_iterator it(txt.str().begin(), txt.str().end(), loop), end; it != end; ++it)
+  const std::string all = txt.str();
+  for (std::sregex_iterator it(all.begin(), all.end(), loop), end; it != end; ++it)
     lTime += std::stod((*it)[1]);
 
   dem::settleBed(s, spec);

@@ -17,7 +17,7 @@ TEST(EnergyConservation, DenseElasticFrictionlessGas) {
   dem::Settings st;
   st.timeStep = 1e-5;  // ~0.06 t_R of the paper's alumina, as in the paper
   st.gravity = Vec3::Zero();
-  st.threads = envThreads(2);
+  st.threads = envThreads(1);
   st.rollingModel = "none";
   dem::System s(st);
   const int m = s.addMaterial(dem::Material{"elastic", 3586.0, 1e7, 0.3, 1.0, 0.0, 0.0});

@@ -32,10 +32,13 @@ std::size_t insertParticles(System& system, const BoxRegion& region, std::size_t
 
 /// Settle criteria for settle().
 struct SettleOptions {
-  double maxTime = 5.0;                 ///< s of simulated time at most
-  double kineticEnergyPerParticle = 0;  ///< stop below this (J); 0: 1e-9 m g d
-  double checkInterval = 0.01;          ///< s between checks
-  double dampingTime = 0.0;             ///< extra viscous damping tau (s) while settling; 0: none
+  double maxTime = 5.0;  ///< s of simulated time at most
+  /// stop when the translational kinetic energy per particle is below this (J); 0: 1e-9 m g d
+  /// (m, d: mean mass and diameter). Rotation is left out: the constant-torque rolling model
+  /// keeps a tiny rotational chatter at rest.
+  double kineticEnergyPerParticle = 0;
+  double checkInterval = 0.01;  ///< s between checks
+  double dampingTime = 0.0;     ///< extra viscous damping tau (s) while settling; 0: none
 };
 
 /// Run the system (gravity, walls, contacts) until the bed is at rest.

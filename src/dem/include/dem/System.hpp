@@ -50,8 +50,12 @@ struct Settings {
   /// dt is refused with a message giving both.
   double rayleighFraction = 0.35;
   double skinFraction = 0.3;  ///< Verlet skin as a fraction of the largest diameter
-  int reorderEvery = 1000;    ///< re-sort particles along the cells every N rebuilds (0: never)
-  int threads = 0;            ///< OpenMP threads (0: OMP_NUM_THREADS / all)
+  /// Skin of the inner (contact-candidate) list drawn from the Verlet list, as a fraction of the
+  /// largest diameter; rebuilt when a particle moved more than half of it (>= skinFraction:
+  /// no inner list). Only the cost depends on it, never the result.
+  double innerSkinFraction = 0.05;
+  int reorderEvery = 1000;  ///< re-sort particles along the cells every N rebuilds (0: never)
+  int threads = 0;          ///< OpenMP threads (0: OMP_NUM_THREADS / all)
   /// Contact law: "hertzMindlin" (paper sec. 2.1); room for "linear" etc.
   std::string contactModel = "hertzMindlin";
   /// Rolling resistance: "constantTorque" (eq. 7) or "none"
@@ -69,6 +73,14 @@ struct Stats {
   std::size_t contacts = 0;      ///< particle-particle contacts now
   std::size_t wallContacts = 0;  ///< particle-wall contacts now
   double maxOverlapRatio = 0.0;  ///< max overlap / diameter in the last step
+};
+
+/// Wall-clock seconds spent per task since construction/restart (a cheap built-in profile).
+struct Timings {
+  double integrate = 0;  ///< kicks, drift, force reset
+  double neighbour = 0;  ///< neighbour-list rebuilds (binning, re-ordering, fine search)
+  double pairs = 0;      ///< particle-particle contact forces
+  double walls = 0;      ///< particle-wall contact forces
 };
 
 class SystemImpl;
@@ -172,6 +184,10 @@ class System {
   double maxSafeTimeStep() const;
   /// OpenMP threads used.
   int threads() const;
+  /// Use n threads from now on (results are deterministic for a given n).
+  void setThreads(int n);
+  /// Time spent per task.
+  const Timings& timings() const;
   /// Number of walls added.
   int wallCount() const;
   const Stats& stats() const;

@@ -1,0 +1,259 @@
+/**
+ * @file demBench.cpp
+ * @brief Particle-steps per second of libdem on the paper's packed beds (alumina 72,400 p,
+ *        alginate 107,960 p; Table 4 properties, dt = 1e-5 s, gravity) on 1 and 2 threads, and of
+ *        LIGGGHTS 3.8.0 on the same bed in the same invocation, with the ratio. Prints numbers;
+ *        it is never a timed test.
+ *
+ * usage: demBench [--beds alumina,alginate] [--n N] [--steps S] [--threads 1,2]
+ *                 [--workdir DIR] [--liggghts 0|1] [--ligsteps S] [--lig2 0|1]
+ *                 [--liggghts-dir DIR]
+ *   --n N      particles per bed (default: the paper's count; smaller = a short version in the
+ *              same D = 0.10 m column)
+ *   The packed bed is cached in WORKDIR as a libdem restart (packing a full bed takes minutes);
+ *   LIGGGHTS reads the same bed as a data file and runs common.in from
+ *   shared/bench/liggghts (the contact law and walls of the bench inputs).
+ */
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "dem/PackBed.hpp"
+
+#ifndef LSFB_LIGGGHTS_DIR
+#define LSFB_LIGGGHTS_DIR ""
+#endif
+
+namespace {
+
+struct Bed {
+  std::string name;
+  double d, rho;
+  std::size_t n;
+};
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string tok;
+  while (std::getline(ss, tok, ',')) out.push_back(tok);
+  return out;
+}
+
+bool exists(const std::string& p) { return std::ifstream(p).good(); }
+
+dem::PackSpec specFor(const Bed& b, std::size_t n) {
+  dem::PackSpec s;
+  s.cylinderDiameter = 0.10;
+  s.cylinderHeight = 1.10;
+  s.particleDiameter = b.d;
+  s.density = b.rho;
+  s.count = n;
+  // the settle of shared/bench/liggghts/in.settle: dt 2.5e-5 (alumina) / 2e-5 (alginate)
+  s.timeStep = b.name == "alumina" ? 2.5e-5 : 2.0e-5;
+  s.runTimeStep = 1e-5;
+  s.fallTime = b.name == "alumina" ? 0.4 : 0.28;
+  s.settleTime = 0.1;
+  s.dampingTime = 0.02;
+  s.relaxTime = b.name == "alumina" ? 0.04 : 0.02;
+  s.insertionSolidFraction = 0.27;
+  s.seed = 32452867;
+  s.threads = 2;
+  s.output = "";
+  return s;
+}
+
+double timeOurs(const std::string& restart, int threads, int steps, double& contactsPerP,
+                dem::Timings& tm, std::uint64_t& rebuilds) {
+  dem::System s = dem::System::readRestart(restart);
+  s.setThreads(threads);
+  s.advance(50 * 1e-5);  // warm-up (first list build, caches)
+  const dem::Timings t0 = s.timings();
+  const std::uint64_t r0 = s.stats().neighbourRebuilds;
+  const auto a = std::chrono::steady_clock::now();
+  s.advance(steps * 1e-5);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+  contactsPerP = 2.0 * double(s.stats().contacts) / double(s.size());
+  tm = s.timings();
+  tm.integrate -= t0.integrate;
+  tm.neighbour -= t0.neighbour;
+  tm.pairs -= t0.pairs;
+  tm.walls -= t0.walls;
+  rebuilds = s.stats().neighbourRebuilds - r0;
+  return double(s.size()) * steps / wall;
+}
+
+/// LIGGGHTS on the same bed; returns particle-steps/s (0 on failure).
+double timeLiggghts(const dem::System& bed, const Bed& b, const std::string& dir,
+                    const std::string& ligDir, int steps, int ranks, double& cn) {
+  std::system(("mkdir -p " + dir).c_str());
+  if (!exists(dir + "/data.bed")) {
+    std::ofstream o(dir + "/data.bed");
+    o.precision(17);
+    o << "libdem packed bed " << b.name << "\n\n"
+      << bed.size() << " atoms\n1 atom types\n\n"
+      << "-0.051 0.051 xlo xhi\n-0.051 0.051 ylo yhi\n-0.001 1.101 zlo zhi\n\nAtoms\n\n";
+    for (std::size_t i = 0; i < bed.size(); ++i)
+      o << i + 1 << " 1 " << 2 * bed.radii()[i] << " " << b.rho << " " << bed.positions()[i][0]
+        << " " << bed.positions()[i][1] << " " << bed.positions()[i][2] << "\n";
+  }
+  const std::string common = ligDir + "/common.in";
+  if (!exists(common)) {
+    std::cerr << "LIGGGHTS inputs not found at " << ligDir << " (use --liggghts-dir)\n";
+    return 0;
+  }
+  std::system(("cp " + common + " " + dir + "/common.in").c_str());
+  {
+    std::ofstream o(dir + "/in.time");
+    o << "# timed segment on libdem's packed bed (as shared/bench/liggghts/in.run)\n"
+         "atom_style granular\natom_modify map array\nboundary f f f\nnewton off\n"
+         "communicate single vel yes\nunits si\nprocessors * * 1\nread_data data.bed\n"
+         "neighbor "
+      << 0.3 * b.d
+      << " bin\nneigh_modify every 1 delay 0 check yes\n"
+         "include common.in\ntimestep 1.0e-5\n"
+         "thermo_style custom step atoms ke c_rke v_zmaxv c_cnave cpu\nthermo "
+      << steps
+      << "\n"
+         "thermo_modify lost ignore norm no flush yes\nrun "
+      << steps << "\n";
+  }
+  const std::string log = "log.time" + std::to_string(ranks);
+  const std::string launcher =
+      ranks == 1 ? "taskset -c 0 liggghts" : "mpirun --allow-run-as-root -np 2 liggghts";
+  const std::string cmd =
+      "cd " + dir + " && " + launcher + " -in in.time -log " + log + " > screen.time 2>&1";
+  if (std::system(cmd.c_str()) != 0) {
+    std::cerr << "liggghts failed: see " << dir << "/screen.time\n";
+    return 0;
+  }
+  std::ifstream in(dir + "/" + log);
+  std::stringstream txt;
+  txt << in.rdbuf();
+  const std::string t = txt.str();
+  std::smatch m;
+  std::regex loop(R"(Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms)");
+  double ps = 0;
+  for (std::sregex_iterator it(t.begin(), t.end(), loop), end; it != end; ++it)
+    if (std::stol((*it)[3]) > 0)
+      ps = std::stod((*it)[4]) * std::stod((*it)[3]) / std::stod((*it)[1]);
+  std::regex th(R"(^\s+\d+\s+\d+\s+\S+\s+\S+\s+\S+\s+(\S+)\s+\S+\s*$)");
+  std::istringstream ls(t);
+  std::string line;
+  while (std::getline(ls, line))
+    if (std::regex_match(line, m, th)) cn = std::stod(m[1]);
+  return ps;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string beds = "alumina,alginate", threads = "1,2", workdir = "/tmp/dem-bench";
+  std::string ligDir = LSFB_LIGGGHTS_DIR;
+  long n = 0;
+  int steps = 2000, ligSteps = -1;
+  bool lig = true, lig2 = false;
+  for (int a = 1; a + 1 < argc; a += 2) {
+    const std::string k = argv[a], v = argv[a + 1];
+    if (k == "--beds")
+      beds = v;
+    else if (k == "--n")
+      n = std::atol(v.c_str());
+    else if (k == "--steps")
+      steps = std::atoi(v.c_str());
+    else if (k == "--threads")
+      threads = v;
+    else if (k == "--workdir")
+      workdir = v;
+    else if (k == "--liggghts")
+      lig = v != "0";
+    else if (k == "--ligsteps")
+      ligSteps = std::atoi(v.c_str());
+    else if (k == "--lig2")
+      lig2 = v != "0";
+    else if (k == "--liggghts-dir")
+      ligDir = v;
+    else {
+      std::cerr << "unknown option " << k << "\n";
+      return 2;
+    }
+  }
+  if (ligSteps < 0) ligSteps = steps;
+  std::system(("mkdir -p " + workdir).c_str());
+  const std::vector<Bed> all = {{"alumina", 3.09e-3, 3586, 72400},
+                                {"alginate", 2.66e-3, 1029, 107960}};
+  try {
+    for (const std::string& name : split(beds)) {
+      const Bed* b = nullptr;
+      for (const auto& x : all)
+        if (x.name == name) b = &x;
+      if (!b) {
+        std::cerr << "unknown bed " << name << "\n";
+        return 2;
+      }
+      const std::size_t count = n > 0 ? std::size_t(n) : b->n;
+      const std::string restart = workdir + "/" + name + "_" + std::to_string(count) + ".restart";
+      const dem::PackSpec spec = specFor(*b, count);
+      if (!exists(restart)) {
+        std::cout << "[" << name << "] packing " << count << " particles (cached in " << restart
+                  << ") ..." << std::endl;
+        const auto a = std::chrono::steady_clock::now();
+        dem::System s = dem::packBed(spec, &std::cout);
+        std::cout << "[" << name << "] packed in "
+                  << std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count()
+                  << " s (2 threads)" << std::endl;
+        s.writeRestart(restart);
+      }
+      dem::System bed = dem::System::readRestart(restart);
+      const dem::BedMeasures bm = dem::measureBed(bed, 0, 0, 0.05, 0, 1.1);
+      std::printf(
+          "[%s] %zu particles, bed height %.4f m, solid fraction %.4f, contacts/p %.3f, "
+          "max overlap/d %.4f\n",
+          name.c_str(), bed.size(), bm.height, bm.solidFraction, bm.contactsPerParticle,
+          bm.maxOverlapRatio);
+      double ours1 = 0;
+      for (const std::string& ts : split(threads)) {
+        const int t = std::atoi(ts.c_str());
+        double cn;
+        dem::Timings tm;
+        std::uint64_t rb;
+        const double ps = timeOurs(restart, t, steps, cn, tm, rb);
+        if (t == 1) ours1 = ps;
+        const double tot = tm.integrate + tm.neighbour + tm.pairs + tm.walls;
+        std::printf(
+            "[%s] libdem   %d thread(s): %.4g particle-steps/s (%d steps, %.3f contacts/p, "
+            "%llu rebuilds) time split: pairs %.1f%% walls %.1f%% integrate %.1f%% "
+            "neighbour %.1f%%%s\n",
+            name.c_str(), t, ps, steps, cn, (unsigned long long)rb, 100 * tm.pairs / tot,
+            100 * tm.walls / tot, 100 * tm.integrate / tot, 100 * tm.neighbour / tot,
+            (t > 1 && ours1 > 0) ? (" speed-up vs 1 thread " + std::to_string(ps / ours1)).c_str()
+                                 : "");
+        std::fflush(stdout);
+      }
+      if (lig) {
+        double cn = 0;
+        const std::string dir = workdir + "/liggghts_" + name + "_" + std::to_string(count);
+        const double ps1 = timeLiggghts(bed, *b, dir, ligDir, ligSteps, 1, cn);
+        std::printf("[%s] LIGGGHTS 1 core  : %.4g particle-steps/s (%d steps, %.3f contacts/p)\n",
+                    name.c_str(), ps1, ligSteps, cn);
+        if (ps1 > 0 && ours1 > 0)
+          std::printf("[%s] ratio libdem/LIGGGHTS on 1 core: %.2f\n", name.c_str(), ours1 / ps1);
+        if (lig2) {
+          const double ps2 = timeLiggghts(bed, *b, dir, ligDir, ligSteps, 2, cn);
+          std::printf("[%s] LIGGGHTS 2 ranks : %.4g particle-steps/s\n", name.c_str(), ps2);
+        }
+        std::fflush(stdout);
+      }
+    }
+  } catch (const dem::Error& e) {
+    std::cerr << "demBench: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
