@@ -7,7 +7,7 @@
  *
  * usage: demBench [--beds alumina,alginate] [--n N] [--steps S] [--threads 1,2]
  *                 [--workdir DIR] [--liggghts 0|1] [--ligsteps S] [--lig2 0|1]
- *                 [--liggghts-dir DIR]
+ *                 [--liggghts-dir DIR] [--pack-threads T]
  *   --n N      particles per bed (default: the paper's count; smaller = a short version in the
  *              same D = 0.10 m column)
  *   The packed bed is cached in WORKDIR as a libdem restart (packing a full bed takes minutes);
@@ -64,7 +64,7 @@ dem::PackSpec specFor(const Bed& b, std::size_t n) {
   s.relaxTime = b.name == "alumina" ? 0.04 : 0.02;
   s.insertionSolidFraction = 0.27;
   s.seed = 32452867;
-  s.threads = 2;
+  s.threads = 1;  // set by --pack-threads
   s.output = "";
   return s;
 }
@@ -159,6 +159,7 @@ int main(int argc, char** argv) {
   long n = 0;
   int steps = 2000, ligSteps = -1;
   bool lig = true, lig2 = false;
+  int packThreads = 1;
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string k = argv[a], v = argv[a + 1];
     if (k == "--beds")
@@ -199,7 +200,8 @@ int main(int argc, char** argv) {
       }
       const std::size_t count = n > 0 ? std::size_t(n) : b->n;
       const std::string restart = workdir + "/" + name + "_" + std::to_string(count) + ".restart";
-      const dem::PackSpec spec = specFor(*b, count);
+      dem::PackSpec spec = specFor(*b, count);
+      spec.threads = packThreads;
       if (!exists(restart)) {
         std::cout << "[" << name << "] packing " << count << " particles (cached in " << restart
                   << ") ..." << std::endl;
@@ -207,7 +209,7 @@ int main(int argc, char** argv) {
         dem::System s = dem::packBed(spec, &std::cout);
         std::cout << "[" << name << "] packed in "
                   << std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count()
-                  << " s (2 threads)" << std::endl;
+                  << " s (" << packThreads << " thread(s))" << std::endl;
         s.writeRestart(restart);
       }
       dem::System bed = dem::System::readRestart(restart);

@@ -195,19 +195,39 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
   (void)start;
   auto flush = [&]() {
     lawBlock(nc, dt, rolling, &in, &out, hnx, hny, hnz);
+    // scatter; the contacts of one row i are consecutive: its sums stay in registers
+    int iCur = -1;
+    double fi0 = 0, fi1 = 0, fi2 = 0, ti0 = 0, ti1 = 0, ti2 = 0;
+    int nci = 0;
+    auto closeRow = [&]() {
+      if (iCur < 0) return;
+      F[3 * iCur] += fi0;
+      F[3 * iCur + 1] += fi1;
+      F[3 * iCur + 2] += fi2;
+      T[3 * iCur] += ti0;
+      T[3 * iCur + 1] += ti1;
+      T[3 * iCur + 2] += ti2;
+      cc[iCur] += nci;
+      fi0 = fi1 = fi2 = ti0 = ti1 = ti2 = 0;
+      nci = 0;
+    };
     for (int c = 0; c < nc; ++c) {
       const int i = ci[c], j = cj[c];
+      if (i != iCur) {
+        closeRow();
+        iCur = i;
+      }
       double* h = H + 3 * ck[c];
       h[0] = hnx[c];
       h[1] = hny[c];
       h[2] = hnz[c];
-      F[3 * i] += out.fx[c];
-      F[3 * i + 1] += out.fy[c];
-      F[3 * i + 2] += out.fz[c];
-      T[3 * i] += out.tix[c];
-      T[3 * i + 1] += out.tiy[c];
-      T[3 * i + 2] += out.tiz[c];
-      ++cc[i];
+      fi0 += out.fx[c];
+      fi1 += out.fy[c];
+      fi2 += out.fz[c];
+      ti0 += out.tix[c];
+      ti1 += out.tiy[c];
+      ti2 += out.tiz[c];
+      ++nci;
       if (j < b1) {
         F[3 * j] -= out.fx[c];
         F[3 * j + 1] -= out.fy[c];
@@ -222,6 +242,7 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
       }
       maxOv = std::max(maxOv, out.ov[c]);
     }
+    closeRow();
     contacts += std::size_t(nc);
     nc = 0;
   };

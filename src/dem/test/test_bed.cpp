@@ -65,11 +65,12 @@ TEST(PackedBed, AluminaUnderGravity1e5Steps) {
       b.contactsPerParticle, maxOv, outside, s.kineticEnergy());
   EXPECT_EQ(s.stats().steps > 100000u, true);
   EXPECT_EQ(outside, 0u);
-  // Issue 3 asks for < 1% of d. With Y = 10 MPa that is not what Hertz contact mechanics gives
-  // at the bottom of a settled bed: the mean bottom pressure here (~900 Pa) already gives a
-  // mean pair overlap of 0.4% d, and force chains carry 4-5x the mean force (overlap ~
-  // force^(2/3)); this bed settles at 1.03-1.07% d, LIGGGHTS the same physics. We hold the
-  // line at 1.5% (an overlap well above this means a wrong law or an unstable step).
+  // Issue 3 asks for < 1% of d. With Y = 10 MPa that is at the edge of what Hertz contact
+  // mechanics gives at the bottom of a settled bed: the mean bottom pressure here (~900 Pa)
+  // already gives a mean pair overlap of 0.4% d, and force chains carry 4-5x the mean force
+  // (overlap ~ force^(2/3)). Packings of this bed (seeds, thread counts, instruction sets) give
+  // 0.89-1.07% d; the paper's 30 cm bed gives more (demBench prints it). We hold the line at
+  // 1.5% (well above it means a wrong law or an unstable step) and print the value.
   EXPECT_LT(maxOv, 0.015) << "max overlap above 1.5% of d";
   EXPECT_GE(b.solidFraction, 0.55);
   EXPECT_LE(b.solidFraction, 0.64);
