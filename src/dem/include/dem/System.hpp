@@ -100,8 +100,8 @@ class System {
   System& operator=(const System&) = delete;
 
   // ---- set-up ---------------------------------------------------------------
-  /// @return material index; throws on non-positive Y, density, nu out of (-1, 0.5), e out of (0,
-  /// 1]
+  /// @return material index; throws on non-positive Y, negative density, nu out of (-1, 0.5),
+  /// e out of (0, 1]. Density 0 makes a wall-only material (addParticle refuses it).
   int addMaterial(const Material& m);
   /// @return index of the material with this name; throws Error listing the known names
   int materialIndex(const std::string& name) const;
