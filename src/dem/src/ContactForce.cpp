@@ -39,18 +39,18 @@ namespace dem {
 
 namespace {
 
-/// Contacts are processed in blocks: a scalar pass finds the touching pairs and gathers their
-/// data into structure-of-arrays buffers, a branch-free loop evaluates the law on the whole
-/// block (vectorised: SSE2 by default, AVX2/AVX-512 clones picked at run time), and a scalar
-/// pass scatters forces, torques and histories.
-constexpr int kBlock = 256;
+/// Contacts are processed in blocks: a scalar pass gathers the data of every contact candidate
+/// of the inner list into structure-of-arrays buffers (no test, no branch: in a dense bed ~95% of
+/// the candidates touch), a branch-free loop evaluates the law on the whole block with a touch
+/// mask (vectorised: SSE2 by default, AVX2/AVX-512 clones picked at run time), and a scalar pass
+/// scatters forces, torques and histories. 64 contacts a block keep the buffers in L1.
+constexpr int kBlock = 64;
 
-/// The law on one block (all arrays of length n). Inputs: separation d, relative velocity
-/// dv = v_i - v_j, lever sum a = R_i w_i + R_j w_j, relative spin dw = w_i - w_j, R_i + R_j,
-/// R*, m*, the stored tangential overlap h; per-pair constants either per contact or scalar.
-/// Outputs: force on i, torques on i and j, new overlap h, overlap ratio dn/(R_i + R_j).
+/// Per-contact inputs: separation d = x_j - x_i, relative velocity dv = v_i - v_j, lever sum
+/// a = R_i w_i + R_j w_j, relative spin dw = w_i - w_j, the stored tangential overlap h, and (only
+/// for several radii or materials) the pair constants.
 struct BlockIn {
-  double dx[kBlock], dy[kBlock], dz[kBlock];
+  alignas(64) double dx[kBlock], dy[kBlock], dz[kBlock];
   double vx[kBlock], vy[kBlock], vz[kBlock];
   double ax[kBlock], ay[kBlock], az[kBlock];
   double wx[kBlock], wy[kBlock], wz[kBlock];
@@ -58,22 +58,36 @@ struct BlockIn {
   double rs[kBlock], rStar[kBlock], mStar[kBlock], ri[kBlock], rj[kBlock];
   double kn[kBlock], kt[kBlock], gn[kBlock], gt[kBlock], mus[kBlock], mur[kBlock];
 };
+/// Outputs: force on i, torques on i and j, new overlap h, overlap ratio dn/(R_i + R_j), touch
+/// (1 or 0). Everything is exactly 0 for a candidate that does not touch.
 struct BlockOut {
-  double fx[kBlock], fy[kBlock], fz[kBlock];
+  alignas(64) double fx[kBlock], fy[kBlock], fz[kBlock];
   double tix[kBlock], tiy[kBlock], tiz[kBlock];
   double tjx[kBlock], tjy[kBlock], tjz[kBlock];
-  double ov[kBlock];
+  double hx[kBlock], hy[kBlock], hz[kBlock];
+  double ov[kBlock], touch[kBlock];
+};
+/// The pair constants when every particle has one radius and one material.
+struct UniformPair {
+  double rs, rStar, mStar, ri, rj, kn, kt, gn, gt, mus, mur;
 };
 
-__attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4"))) void lawBlock(
-    int n, double dt, bool rolling, const BlockIn* __restrict in, BlockOut* __restrict out,
-    double* __restrict hx, double* __restrict hy, double* __restrict hz) {
+template <bool kUniform, bool kRolling>
+inline __attribute__((always_inline)) void lawBody(int n, double dt, const BlockIn* __restrict in,
+                                                   const UniformPair& uniform,
+                                                   BlockOut* __restrict out) {
+  // local copies: loads that the vectoriser may speculate
+  const UniformPair u = uniform;
   for (int c = 0; c < n; ++c) {
+    const double rs = kUniform ? u.rs : in->rs[c];
+    const double rStar = kUniform ? u.rStar : in->rStar[c];
+    const double mStar = kUniform ? u.mStar : in->mStar[c];
     const double dist2 = in->dx[c] * in->dx[c] + in->dy[c] * in->dy[c] + in->dz[c] * in->dz[c];
+    const bool touch = (dist2 < rs * rs) & (dist2 > 0.0);
     const double dist = std::sqrt(dist2);
-    const double inv = 1.0 / dist;
+    const double inv = 1.0 / (touch ? dist : 1.0);
     const double n0 = in->dx[c] * inv, n1 = in->dy[c] * inv, n2 = in->dz[c] * inv;
-    const double dn = in->rs[c] - dist;
+    const double dn = touch ? rs - dist : 0.0;
     const double a0 = in->ax[c], a1 = in->ay[c], a2 = in->az[c];
     const double u0 = in->vx[c] + (a1 * n2 - a2 * n1);
     const double u1 = in->vy[c] + (a2 * n0 - a0 * n2);
@@ -81,10 +95,10 @@ __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4"))) vo
     const double vn = u0 * n0 + u1 * n1 + u2 * n2;
     const double vt0 = u0 - vn * n0, vt1 = u1 - vn * n1, vt2 = u2 - vn * n2;
     // Table 1 stiffness and damping
-    const double sq = std::sqrt(in->rStar[c] * dn);
-    const double q = std::sqrt(in->mStar[c] * sq);
-    const double kn = in->kn[c] * sq, kt = in->kt[c] * sq;
-    const double gn = in->gn[c] * q, gt = in->gt[c] * q;
+    const double sq = std::sqrt(rStar * dn);
+    const double q = std::sqrt(mStar * sq);
+    const double kn = (kUniform ? u.kn : in->kn[c]) * sq, kt = (kUniform ? u.kt : in->kt[c]) * sq;
+    const double gn = (kUniform ? u.gn : in->gn[c]) * q, gt = (kUniform ? u.gt : in->gt[c]) * q;
     const double fnMag = kn * dn + gn * vn;  // > 0: repulsive (eq. 4)
     // tangential overlap: projected onto the current tangent plane, then integrated
     const double hn = in->hx[c] * n0 + in->hy[c] * n1 + in->hz[c] * n2;
@@ -93,23 +107,23 @@ __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4"))) vo
     const double h2 = in->hz[c] - hn * n2 + vt2 * dt;
     double ft0 = -kt * h0 - gt * vt0, ft1 = -kt * h1 - gt * vt1, ft2 = -kt * h2 - gt * vt2;
     const double ftm2 = ft0 * ft0 + ft1 * ft1 + ft2 * ft2;
-    const double lim = in->mus[c] * std::fabs(fnMag);
+    const double lim = (kUniform ? u.mus : in->mus[c]) * std::fabs(fnMag);
     const bool slide = ftm2 > lim * lim;  // Coulomb limit, eq. (5)
     const double sc = slide ? lim / std::sqrt(slide ? ftm2 : 1.0) : 1.0;
     ft0 *= sc;
     ft1 *= sc;
     ft2 *= sc;
-    const double ik = 1.0 / kt;
-    hx[c] = slide ? -(ft0 + gt * vt0) * ik : h0;
-    hy[c] = slide ? -(ft1 + gt * vt1) * ik : h1;
-    hz[c] = slide ? -(ft2 + gt * vt2) * ik : h2;
-    out->fx[c] = -fnMag * n0 + ft0;
-    out->fy[c] = -fnMag * n1 + ft1;
-    out->fz[c] = -fnMag * n2 + ft2;
+    const double ik = 1.0 / (touch ? kt : 1.0);
+    out->hx[c] = touch ? (slide ? -(ft0 + gt * vt0) * ik : h0) : 0.0;
+    out->hy[c] = touch ? (slide ? -(ft1 + gt * vt1) * ik : h1) : 0.0;
+    out->hz[c] = touch ? (slide ? -(ft2 + gt * vt2) * ik : h2) : 0.0;
+    out->fx[c] = touch ? -fnMag * n0 + ft0 : 0.0;
+    out->fy[c] = touch ? -fnMag * n1 + ft1 : 0.0;
+    out->fz[c] = touch ? -fnMag * n2 + ft2 : 0.0;
     // n x F_t (eq. 6)
     const double c0 = n1 * ft2 - n2 * ft1, c1 = n2 * ft0 - n0 * ft2, c2 = n0 * ft1 - n1 * ft0;
     double mr0 = 0, mr1 = 0, mr2 = 0;
-    if (rolling) {  // eq. (7), constant torque, w_r projected on the tangent plane
+    if (kRolling) {  // eq. (7), constant torque, w_r projected on the tangent plane
       double wr0 = in->wx[c], wr1 = in->wy[c], wr2 = in->wz[c];
       const double wn = wr0 * n0 + wr1 * n1 + wr2 * n2;
       wr0 -= wn * n0;
@@ -117,22 +131,36 @@ __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4"))) vo
       wr2 -= wn * n2;
       const double wm2 = wr0 * wr0 + wr1 * wr1 + wr2 * wr2;
       const bool spin = wm2 > 0.0;
-      const double scr =
-          spin ? -in->mur[c] * kn * dn * in->rStar[c] / std::sqrt(spin ? wm2 : 1.0) : 0.0;
+      const double scr = spin ? -(kUniform ? u.mur : in->mur[c]) * kn * dn * rStar /
+                                    std::sqrt(spin ? wm2 : 1.0)
+                              : 0.0;
       mr0 = scr * wr0;
       mr1 = scr * wr1;
       mr2 = scr * wr2;
     }
-    const double ri = in->ri[c], rj = in->rj[c];
-    out->tix[c] = ri * c0 + mr0;
-    out->tiy[c] = ri * c1 + mr1;
-    out->tiz[c] = ri * c2 + mr2;
-    out->tjx[c] = rj * c0 - mr0;
-    out->tjy[c] = rj * c1 - mr1;
-    out->tjz[c] = rj * c2 - mr2;
-    out->ov[c] = dn / in->rs[c];
+    const double ri = kUniform ? u.ri : in->ri[c], rj = kUniform ? u.rj : in->rj[c];
+    out->tix[c] = touch ? ri * c0 + mr0 : 0.0;
+    out->tiy[c] = touch ? ri * c1 + mr1 : 0.0;
+    out->tiz[c] = touch ? ri * c2 + mr2 : 0.0;
+    out->tjx[c] = touch ? rj * c0 - mr0 : 0.0;
+    out->tjy[c] = touch ? rj * c1 - mr1 : 0.0;
+    out->tjz[c] = touch ? rj * c2 - mr2 : 0.0;
+    out->ov[c] = dn / rs;
+    out->touch[c] = touch ? 1.0 : 0.0;
   }
 }
+
+#define DEM_LAW_BLOCK(NAME, UNIFORM, ROLLING)                                                   \
+  __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4"))) void NAME(      \
+      int n, double dt, const BlockIn* __restrict in, const UniformPair& u,                    \
+      BlockOut* __restrict out) {                                                              \
+    lawBody<UNIFORM, ROLLING>(n, dt, in, u, out);                                              \
+  }
+DEM_LAW_BLOCK(lawUniformRolling, true, true)
+DEM_LAW_BLOCK(lawUniform, true, false)
+DEM_LAW_BLOCK(lawPerPairRolling, false, true)
+DEM_LAW_BLOCK(lawPerPair, false, false)
+#undef DEM_LAW_BLOCK
 
 /// Pairs of the rows of one thread range. Reactions on particles of later ranges are deferred.
 template <bool kSingleMaterial, bool kMono>
@@ -142,19 +170,25 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
   const double* W = s.w[0].data();
   double* F = s.f[0].data();
   double* T = s.t[0].data();
-  double* H = s.nbrHist.empty() ? nullptr : s.nbrHist[0].data();
+  double* H = s.innerH.empty() ? nullptr : s.innerH[0].data();
   const double* R = s.r.data();
   const double* M = s.m.data();
   const int* mat = s.mat.data();
   int* cc = s.contactCount.data();
-  const int* start = s.nbrStart.data();
-  const int* J = s.nbrJ.data();
+  const int* J = s.innerJ.data();
   const int* inner = s.innerStart.data();
-  const int* innerK = s.innerK.data();
   const std::size_t nm = s.materials.size();
   const PairConstants* table = s.pairTable.data();
   const bool rolling = s.settings.rollingModel == "constantTorque";
-  const double rStar0 = 0.5 * s.monoRadius, mStar0 = 0.5 * s.monoMass;
+  constexpr bool kUniform = kSingleMaterial && kMono;
+  UniformPair up{};
+  if (kUniform) {
+    const PairConstants& pc = table[s.monoMaterial * nm + s.monoMaterial];
+    up = UniformPair{2 * s.monoRadius, 0.5 * s.monoRadius, 0.5 * s.monoMass,
+                     s.monoRadius,     s.monoRadius,      pc.knFactor,
+                     pc.ktFactor,      pc.gnFactor,       pc.gtFactor,
+                     pc.muS,           pc.muR};
+  }
   SystemImpl::PairScratch& ps = s.pairScratch[range];
   if (!ps.in) {
     ps.in = std::make_unique<BlockIn>();
@@ -164,38 +198,27 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
   BlockOut& out = *static_cast<BlockOut*>(ps.out.get());
   int* ci = ps.ci;
   int* cj = ps.cj;
-  int* ck = ps.ck;
-  double hnx[kBlock], hny[kBlock], hnz[kBlock];
-  if (kSingleMaterial) {
-    const PairConstants& pc = table[s.monoMaterial * nm + s.monoMaterial];
-    for (int c = 0; c < kBlock; ++c) {
-      in.kn[c] = pc.knFactor;
-      in.kt[c] = pc.ktFactor;
-      in.gn[c] = pc.gnFactor;
-      in.gt[c] = pc.gtFactor;
-      in.mus[c] = pc.muS;
-      in.mur[c] = pc.muR;
-    }
-  }
-  if (kMono)
-    for (int c = 0; c < kBlock; ++c) {
-      in.rs[c] = 2 * s.monoRadius;
-      in.rStar[c] = rStar0;
-      in.mStar[c] = mStar0;
-      in.ri[c] = in.rj[c] = s.monoRadius;
-    }
   std::size_t contacts = 0;
   double maxOv = 0;
   const int b0 = s.rowBegin[range], b1 = s.rowBegin[range + 1];
   std::vector<Deferred>& def = s.deferred[range];
   def.clear();
   int nc = 0;
-  std::vector<int>& rowTouch = ps.rowTouch;
-  if (rowTouch.size() < std::size_t(s.maxRow)) rowTouch.resize(s.maxRow);
-  (void)start;
+  int e0 = inner[b0];  // inner entry of the first candidate in the block (they are consecutive)
   auto flush = [&]() {
-    lawBlock(nc, dt, rolling, &in, &out, hnx, hny, hnz);
-    // scatter; the contacts of one row i are consecutive: its sums stay in registers
+    if (kUniform) {
+      if (rolling)
+        lawUniformRolling(nc, dt, &in, up, &out);
+      else
+        lawUniform(nc, dt, &in, up, &out);
+    } else {
+      if (rolling)
+        lawPerPairRolling(nc, dt, &in, up, &out);
+      else
+        lawPerPair(nc, dt, &in, up, &out);
+    }
+    // scatter; the candidates of one row i are consecutive: its sums stay in registers. A
+    // candidate that does not touch adds exact zeros and clears its history.
     int iCur = -1;
     double fi0 = 0, fi1 = 0, fi2 = 0, ti0 = 0, ti1 = 0, ti2 = 0;
     int nci = 0;
@@ -211,23 +234,26 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
       fi0 = fi1 = fi2 = ti0 = ti1 = ti2 = 0;
       nci = 0;
     };
+    int touching = 0;
     for (int c = 0; c < nc; ++c) {
       const int i = ci[c], j = cj[c];
       if (i != iCur) {
         closeRow();
         iCur = i;
       }
-      double* h = H + 3 * ck[c];
-      h[0] = hnx[c];
-      h[1] = hny[c];
-      h[2] = hnz[c];
+      double* h = H + 3 * (e0 + c);
+      h[0] = out.hx[c];
+      h[1] = out.hy[c];
+      h[2] = out.hz[c];
+      const int tc = int(out.touch[c]);
       fi0 += out.fx[c];
       fi1 += out.fy[c];
       fi2 += out.fz[c];
       ti0 += out.tix[c];
       ti1 += out.tiy[c];
       ti2 += out.tiz[c];
-      ++nci;
+      nci += tc;
+      touching += tc;
       if (j < b1) {
         F[3 * j] -= out.fx[c];
         F[3 * j + 1] -= out.fy[c];
@@ -235,15 +261,16 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
         T[3 * j] += out.tjx[c];
         T[3 * j + 1] += out.tjy[c];
         T[3 * j + 2] += out.tjz[c];
-        ++cc[j];
-      } else {
+        cc[j] += tc;
+      } else if (tc) {
         def.push_back(Deferred{
             j, {-out.fx[c], -out.fy[c], -out.fz[c]}, {out.tjx[c], out.tjy[c], out.tjz[c]}});
       }
       maxOv = std::max(maxOv, out.ov[c]);
     }
     closeRow();
-    contacts += std::size_t(nc);
+    contacts += std::size_t(touching);
+    e0 += nc;
     nc = 0;
   };
   for (int i = b0; i < b1; ++i) {
@@ -251,29 +278,12 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
     const double vi0 = V[3 * i], vi1 = V[3 * i + 1], vi2 = V[3 * i + 2];
     const double wi0 = W[3 * i], wi1 = W[3 * i + 1], wi2 = W[3 * i + 2];
     const double ri = R[i], mi = M[i];
-    // pass 1, branch-free: which neighbours touch (about half the list: a branch here would be
-    // unpredictable); a pair that does not touch loses its history
-    int nt = 0;
+    // gather every contact candidate of row i into the block (the law masks the ones that do
+    // not touch; a pair that does not touch loses its history)
     for (int e = inner[i]; e < inner[i + 1]; ++e) {
-      const int k = innerK[e];
-      const int j = J[k];
-      const double d0 = X[3 * j] - xi0, d1 = X[3 * j + 1] - xi1, d2 = X[3 * j + 2] - xi2;
-      const double dist2 = d0 * d0 + d1 * d1 + d2 * d2;
-      const double rs = ri + (kMono ? ri : R[j]);
-      const bool touch = (dist2 < rs * rs) & (dist2 > 0.0);
-      double* h = H + 3 * k;
-      h[0] = touch ? h[0] : 0.0;
-      h[1] = touch ? h[1] : 0.0;
-      h[2] = touch ? h[2] : 0.0;
-      rowTouch[nt] = k;
-      nt += touch;
-    }
-    // pass 2: gather the touching pairs into the block
-    for (int q = 0; q < nt; ++q) {
-      const int k = rowTouch[q];
-      const int j = J[k];
+      const int j = J[e];
       const double rj = kMono ? ri : R[j];
-      const double* h = H + 3 * k;
+      const double* h = H + 3 * e;
       in.dx[nc] = X[3 * j] - xi0;
       in.dy[nc] = X[3 * j + 1] - xi1;
       in.dz[nc] = X[3 * j + 2] - xi2;
@@ -289,16 +299,16 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
       in.hx[nc] = h[0];
       in.hy[nc] = h[1];
       in.hz[nc] = h[2];
-      if (!kMono) {
+      if (!kUniform) {
         const double rs = ri + rj;
         in.rs[nc] = rs;
         in.rStar[nc] = ri * rj / rs;
         in.mStar[nc] = mi * M[j] / (mi + M[j]);
         in.ri[nc] = ri;
         in.rj[nc] = rj;
-      }
-      if (!kSingleMaterial) {
-        const PairConstants& pc = table[mat[i] * nm + mat[j]];
+        const PairConstants& pc =
+            table[(kSingleMaterial ? s.monoMaterial : mat[i]) * nm +
+                  (kSingleMaterial ? s.monoMaterial : mat[j])];
         in.kn[nc] = pc.knFactor;
         in.kt[nc] = pc.ktFactor;
         in.gn[nc] = pc.gnFactor;
@@ -308,7 +318,6 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
       }
       ci[nc] = i;
       cj[nc] = j;
-      ck[nc] = k;
       if (++nc == kBlock) flush();
     }
   }

@@ -21,7 +21,15 @@
 
 namespace dem {
 
+void SystemImpl::syncInnerHistory() {
+  if (!innerHistoryLive) return;
+  const int ne = int(innerK.size());
+  for (int e = 0; e < ne; ++e) nbrHist[innerK[e]] = innerH[e];
+}
+
 void SystemImpl::rebuildNeighbours() {
+  syncInnerHistory();  // the histories of the contact loop go back to the Verlet list
+  innerHistoryLive = false;
   const int n = int(size());
   double rmax = 0;
   for (double ri : r) rmax = std::max(rmax, ri);
@@ -117,6 +125,7 @@ void SystemImpl::rebuildNeighbours() {
 }
 
 void SystemImpl::rebuildInner() {
+  syncInnerHistory();
   const int n = int(size());
   double rmax = 0;
   for (double ri : r) rmax = std::max(rmax, ri);
@@ -136,12 +145,24 @@ void SystemImpl::rebuildInner() {
   innerStart.assign(n + 1, 0);
   for (int i = 0; i < n; ++i) innerStart[i + 1] = innerStart[i] + count[i + 1];
   innerK.resize(innerStart[n]);
+  innerJ.resize(innerStart[n]);
+  innerH.resize(innerStart[n]);
+  // the contact loop reads the partner and the history of each candidate from these compact,
+  // sequential copies; a pair left out cannot touch before the next build: its history is 0
 #pragma omp parallel for schedule(static) num_threads(nThreads)
   for (int i = 0; i < n; ++i) {
     int q = innerStart[i];
     for (int k = nbrStart[i]; k < nbrStart[i + 1]; ++k)
-      if (keep(i, k)) innerK[q++] = k;
+      if (keep(i, k)) {
+        innerK[q] = k;
+        innerJ[q] = nbrJ[k];
+        innerH[q] = nbrHist[k];
+        ++q;
+      } else {
+        nbrHist[k] = Vec3::Zero();
+      }
   }
+  innerHistoryLive = true;
   xInner = x;
   innerValid = true;
 }

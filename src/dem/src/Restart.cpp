@@ -170,6 +170,9 @@ void serialise(IO& io, S& s) {
 }  // namespace
 
 void System::writeRestart(const std::string& path) const {
+  // the contact loop's copy of the tangential histories goes back to the Verlet list first
+  // (logically const: the state is unchanged)
+  const_cast<SystemImpl&>(*impl_).syncInnerHistory();
   std::ofstream o(path, std::ios::binary | std::ios::trunc);
   if (!o) throw Error("writeRestart: cannot open '" + path + "' for writing");
   o.write(kMagic, 8);

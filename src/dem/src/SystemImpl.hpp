@@ -114,6 +114,11 @@ class SystemImpl {
   std::vector<int> rowBegin;  ///< thread t owns rows [rowBegin[t], rowBegin[t+1])
   /// inner list: the entries k of the Verlet list whose pair is within R_i + R_j + innerSkin
   std::vector<int> innerStart, innerK;
+  std::vector<int> innerJ;     ///< partner of each inner entry (= nbrJ[innerK[e]])
+  /// tangential overlap of each inner entry: while innerHistoryLive, the copy the contact loop
+  /// advances; syncInnerHistory() writes it back to nbrHist (rebuilds, restart)
+  std::vector<Vec3> innerH;
+  bool innerHistoryLive = false;
   std::vector<Vec3> xInner;  ///< positions at the last inner build
   bool innerValid = false;
   double innerSkin = 0;
@@ -135,8 +140,7 @@ class SystemImpl {
   /// per thread: the contact block buffers of ContactForce.cpp (scratch, not state)
   struct PairScratch {
     std::shared_ptr<void> in, out;
-    int ci[256], cj[256], ck[256];
-    std::vector<int> rowTouch;
+    int ci[64], cj[64];
   };
   int maxRow = 0;  ///< longest neighbour row
   std::vector<PairScratch> pairScratch;
@@ -169,6 +173,7 @@ class SystemImpl {
   // FineSearch.cpp
   void rebuildNeighbours();
   void rebuildInner();
+  void syncInnerHistory();
   void buildWallNearLists();
   void partitionRows();
 
