@@ -7,7 +7,7 @@
  *
  * usage: demBench [--beds alumina,alginate] [--n N] [--steps S] [--threads 1,2]
  *                 [--workdir DIR] [--liggghts 0|1] [--ligsteps S] [--lig2 0|1]
- *                 [--liggghts-dir DIR] [--pack-threads T]
+ *                 [--liggghts-dir DIR] [--pack-threads T] [--skin F] [--inner-skin F]
  *   --n N      particles per bed (default: the paper's count; smaller = a short version in the
  *              same D = 0.10 m column)
  *   The packed bed is cached in WORKDIR as a libdem restart (packing a full bed takes minutes);
@@ -69,10 +69,16 @@ dem::PackSpec specFor(const Bed& b, std::size_t n) {
   return s;
 }
 
+/// --skin / --inner-skin (0: the defaults of dem::Settings)
+double gSkin = 0, gInnerSkin = 0;
+
 double timeOurs(const std::string& restart, int threads, int steps, double& contactsPerP,
                 dem::Timings& tm, std::uint64_t& rebuilds) {
   dem::System s = dem::System::readRestart(restart);
   s.setThreads(threads);
+  if (gSkin > 0 || gInnerSkin > 0)
+    s.setNeighbourSkins(gSkin > 0 ? gSkin : s.settings().skinFraction,
+                        gInnerSkin > 0 ? gInnerSkin : s.settings().innerSkinFraction);
   s.advance(50 * 1e-5);  // warm-up (first list build, caches)
   const dem::Timings t0 = s.timings();
   const std::uint64_t r0 = s.stats().neighbourRebuilds;
@@ -178,6 +184,10 @@ int main(int argc, char** argv) {
       ligSteps = std::atoi(v.c_str());
     else if (k == "--lig2")
       lig2 = v != "0";
+    else if (k == "--skin")
+      gSkin = std::atof(v.c_str());
+    else if (k == "--inner-skin")
+      gInnerSkin = std::atof(v.c_str());
     else if (k == "--liggghts-dir")
       ligDir = v;
     else {

@@ -45,6 +45,8 @@ namespace {
 /// mask (vectorised: SSE2 by default, AVX2/AVX-512 clones picked at run time), and a scalar pass
 /// scatters forces, torques and histories. 64 contacts a block keep the buffers in L1.
 constexpr int kBlock = 64;
+/// Candidates ahead whose partner data are prefetched while gathering.
+constexpr int kPrefetch = 8;
 
 /// Per-contact inputs: separation d = x_j - x_i, relative velocity dv = v_i - v_j, lever sum
 /// a = R_i w_i + R_j w_j, relative spin dw = w_i - w_j, the stored tangential overlap h, and (only
@@ -162,6 +164,71 @@ DEM_LAW_BLOCK(lawPerPairRolling, false, true)
 DEM_LAW_BLOCK(lawPerPair, false, false)
 #undef DEM_LAW_BLOCK
 
+/// Scatter of one evaluated block: histories back to the inner list (entries e0 ..), forces and
+/// torques onto i and j, contact counts. The candidates of one row i are consecutive: its sums
+/// stay in registers. A candidate that does not touch adds exact zeros and clears its history.
+/// A reaction on a particle of a later thread range (j >= b1) is deferred.
+/// @return the number of touching candidates
+inline int scatterBlock(int nc, int e0, const BlockOut& out, const int* __restrict ci,
+                        const int* __restrict cj, int b1, double* __restrict F,
+                        double* __restrict T, double* __restrict H, int* __restrict cc,
+                        std::vector<Deferred>& def, double& maxOvInOut) {
+  int iCur = ci[0];
+  double fi0 = 0, fi1 = 0, fi2 = 0, ti0 = 0, ti1 = 0, ti2 = 0;
+  int nci = 0, touching = 0;
+  double maxOv = maxOvInOut;
+  double* __restrict h = H + 3 * e0;
+  for (int c = 0; c < nc; ++c) {
+    const int i = ci[c], j = cj[c];
+    if (i != iCur) {
+      F[3 * iCur] += fi0;
+      F[3 * iCur + 1] += fi1;
+      F[3 * iCur + 2] += fi2;
+      T[3 * iCur] += ti0;
+      T[3 * iCur + 1] += ti1;
+      T[3 * iCur + 2] += ti2;
+      cc[iCur] += nci;
+      fi0 = fi1 = fi2 = ti0 = ti1 = ti2 = 0;
+      nci = 0;
+      iCur = i;
+    }
+    h[3 * c] = out.hx[c];
+    h[3 * c + 1] = out.hy[c];
+    h[3 * c + 2] = out.hz[c];
+    const int tc = int(out.touch[c]);
+    const double fx = out.fx[c], fy = out.fy[c], fz = out.fz[c];
+    fi0 += fx;
+    fi1 += fy;
+    fi2 += fz;
+    ti0 += out.tix[c];
+    ti1 += out.tiy[c];
+    ti2 += out.tiz[c];
+    nci += tc;
+    touching += tc;
+    if (j < b1) {
+      F[3 * j] -= fx;
+      F[3 * j + 1] -= fy;
+      F[3 * j + 2] -= fz;
+      T[3 * j] += out.tjx[c];
+      T[3 * j + 1] += out.tjy[c];
+      T[3 * j + 2] += out.tjz[c];
+      cc[j] += tc;
+    } else if (tc) {
+      def.push_back(Deferred{j, {-fx, -fy, -fz}, {out.tjx[c], out.tjy[c], out.tjz[c]}});
+    }
+    maxOv = std::max(maxOv, out.ov[c]);
+  }
+  F[3 * iCur] += fi0;
+  F[3 * iCur + 1] += fi1;
+  F[3 * iCur + 2] += fi2;
+  T[3 * iCur] += ti0;
+  T[3 * iCur + 1] += ti1;
+  T[3 * iCur + 2] += ti2;
+  cc[iCur] += nci;
+  maxOvInOut = maxOv;
+  return touching;
+}
+
 /// Pairs of the rows of one thread range. Reactions on particles of later ranges are deferred.
 template <bool kSingleMaterial, bool kMono>
 void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, double& maxOvOut) {
@@ -204,6 +271,7 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
   std::vector<Deferred>& def = s.deferred[range];
   def.clear();
   int nc = 0;
+  const int eLast = std::max(inner[b1] - 1, 0);
   int e0 = inner[b0];  // inner entry of the first candidate in the block (they are consecutive)
   auto flush = [&]() {
     if (kUniform) {
@@ -217,59 +285,7 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
       else
         lawPerPair(nc, dt, &in, up, &out);
     }
-    // scatter; the candidates of one row i are consecutive: its sums stay in registers. A
-    // candidate that does not touch adds exact zeros and clears its history.
-    int iCur = -1;
-    double fi0 = 0, fi1 = 0, fi2 = 0, ti0 = 0, ti1 = 0, ti2 = 0;
-    int nci = 0;
-    auto closeRow = [&]() {
-      if (iCur < 0) return;
-      F[3 * iCur] += fi0;
-      F[3 * iCur + 1] += fi1;
-      F[3 * iCur + 2] += fi2;
-      T[3 * iCur] += ti0;
-      T[3 * iCur + 1] += ti1;
-      T[3 * iCur + 2] += ti2;
-      cc[iCur] += nci;
-      fi0 = fi1 = fi2 = ti0 = ti1 = ti2 = 0;
-      nci = 0;
-    };
-    int touching = 0;
-    for (int c = 0; c < nc; ++c) {
-      const int i = ci[c], j = cj[c];
-      if (i != iCur) {
-        closeRow();
-        iCur = i;
-      }
-      double* h = H + 3 * (e0 + c);
-      h[0] = out.hx[c];
-      h[1] = out.hy[c];
-      h[2] = out.hz[c];
-      const int tc = int(out.touch[c]);
-      fi0 += out.fx[c];
-      fi1 += out.fy[c];
-      fi2 += out.fz[c];
-      ti0 += out.tix[c];
-      ti1 += out.tiy[c];
-      ti2 += out.tiz[c];
-      nci += tc;
-      touching += tc;
-      if (j < b1) {
-        F[3 * j] -= out.fx[c];
-        F[3 * j + 1] -= out.fy[c];
-        F[3 * j + 2] -= out.fz[c];
-        T[3 * j] += out.tjx[c];
-        T[3 * j + 1] += out.tjy[c];
-        T[3 * j + 2] += out.tjz[c];
-        cc[j] += tc;
-      } else if (tc) {
-        def.push_back(Deferred{
-            j, {-out.fx[c], -out.fy[c], -out.fz[c]}, {out.tjx[c], out.tjy[c], out.tjz[c]}});
-      }
-      maxOv = std::max(maxOv, out.ov[c]);
-    }
-    closeRow();
-    contacts += std::size_t(touching);
+    contacts += std::size_t(scatterBlock(nc, e0, out, ci, cj, b1, F, T, H, cc, def, maxOv));
     e0 += nc;
     nc = 0;
   };
@@ -282,6 +298,13 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
     // not touch; a pair that does not touch loses its history)
     for (int e = inner[i]; e < inner[i + 1]; ++e) {
       const int j = J[e];
+      // the scatter of this block will add to F_j, T_j; a later candidate will read x, v, w
+      __builtin_prefetch(F + 3 * j, 1);
+      __builtin_prefetch(T + 3 * j, 1);
+      const int jp = J[std::min(e + kPrefetch, eLast)];
+      __builtin_prefetch(X + 3 * jp);
+      __builtin_prefetch(V + 3 * jp);
+      __builtin_prefetch(W + 3 * jp);
       const double rj = kMono ? ri : R[j];
       const double* h = H + 3 * e;
       in.dx[nc] = X[3 * j] - xi0;

@@ -337,6 +337,19 @@ void System::setThreads(int n) {
   impl_->deferred.assign(n, {});
   if (impl_->listValid) impl_->partitionRows();
 }
+void System::setNeighbourSkins(double skinFraction, double innerSkinFraction) {
+  if (!(skinFraction > 0))
+    throw Error("setNeighbourSkins: skinFraction must be > 0, got " + fmt(skinFraction));
+  if (!(innerSkinFraction > 0))
+    throw Error("setNeighbourSkins: innerSkinFraction must be > 0, got " +
+                fmt(innerSkinFraction));
+  SystemImpl& s = *impl_;
+  s.settings.skinFraction = skinFraction;
+  s.settings.innerSkinFraction = innerSkinFraction;
+  // the lists are rebuilt at the next step; the tangential histories are carried over
+  s.listValid = false;
+  s.innerValid = false;
+}
 const Timings& System::timings() const { return impl_->timings; }
 int System::wallCount() const { return int(impl_->walls.size()); }
 

@@ -186,6 +186,9 @@ class System {
   int threads() const;
   /// Use n threads from now on (results are deterministic for a given n).
   void setThreads(int n);
+  /// Change the Verlet skin and the inner-list skin (fractions of the largest diameter, see
+  /// Settings): only the cost changes, not the physics. The lists are rebuilt at the next step.
+  void setNeighbourSkins(double skinFraction, double innerSkinFraction);
   /// Time spent per task.
   const Timings& timings() const;
   /// Number of walls added.
