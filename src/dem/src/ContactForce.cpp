@@ -45,20 +45,21 @@ namespace {
 /// mask (vectorised: SSE2 by default, AVX2/AVX-512 clones picked at run time), and a scalar pass
 /// scatters forces, torques and histories. 64 contacts a block keep the buffers in L1.
 constexpr int kBlock = 64;
-/// Candidates ahead whose partner data are prefetched while gathering.
-constexpr int kPrefetch = 8;
 
-/// Per-contact inputs: separation d = x_j - x_i, relative velocity dv = v_i - v_j, lever sum
-/// a = R_i w_i + R_j w_j, relative spin dw = w_i - w_j, the stored tangential overlap h, and (only
-/// for several radii or materials) the pair constants.
+/// Per-contact pair constants, only for several radii or materials (filled by a scalar pass).
 struct BlockIn {
-  alignas(64) double dx[kBlock], dy[kBlock], dz[kBlock];
-  double vx[kBlock], vy[kBlock], vz[kBlock];
-  double ax[kBlock], ay[kBlock], az[kBlock];
-  double wx[kBlock], wy[kBlock], wz[kBlock];
-  double hx[kBlock], hy[kBlock], hz[kBlock];
-  double rs[kBlock], rStar[kBlock], mStar[kBlock], ri[kBlock], rj[kBlock];
+  alignas(64) double rs[kBlock], rStar[kBlock], mStar[kBlock], ri[kBlock], rj[kBlock];
   double kn[kBlock], kt[kBlock], gn[kBlock], gt[kBlock], mus[kBlock], mur[kBlock];
+};
+/// Where the law reads the kinematics of a block of candidates: the packed x, v, w arrays, the
+/// row i and partner j of each candidate, and its stored tangential overlap h (3 per candidate).
+struct BlockSource {
+  const double* X;
+  const double* V;
+  const double* W;
+  const int* ci;
+  const int* cj;
+  const double* h;
 };
 /// Outputs: force on i, torques on i and j, new overlap h, overlap ratio dn/(R_i + R_j), touch
 /// (1 or 0). Everything is exactly 0 for a candidate that does not touch.
@@ -74,26 +75,39 @@ struct UniformPair {
   double rs, rStar, mStar, ri, rj, kn, kt, gn, gt, mus, mur;
 };
 
+/// The law on one block, gathering the kinematics itself (vector gathers in the AVX2/AVX-512
+/// clones): separation d = x_j - x_i, relative velocity v_i - v_j, lever sum a = R_i w_i + R_j w_j,
+/// relative spin w_i - w_j.
 template <bool kUniform, bool kRolling>
-inline __attribute__((always_inline)) void lawBody(int n, double dt, const BlockIn* __restrict in,
-                                                   const UniformPair& uniform,
-                                                   BlockOut* __restrict out) {
+inline __attribute__((always_inline)) void lawBody(
+    int n, double dt, const double* __restrict X, const double* __restrict V,
+    const double* __restrict W, const int* __restrict ci, const int* __restrict cj,
+    const double* __restrict H, const BlockIn* __restrict in, const UniformPair& uniform,
+    BlockOut* __restrict out) {
   // local copies: loads that the vectoriser may speculate
   const UniformPair u = uniform;
+  // the outputs never alias the inputs (restrict is lost on the clones' gathers)
+#pragma GCC ivdep
   for (int c = 0; c < n; ++c) {
+    const int i3 = 3 * ci[c], j3 = 3 * cj[c];
     const double rs = kUniform ? u.rs : in->rs[c];
     const double rStar = kUniform ? u.rStar : in->rStar[c];
     const double mStar = kUniform ? u.mStar : in->mStar[c];
-    const double dist2 = in->dx[c] * in->dx[c] + in->dy[c] * in->dy[c] + in->dz[c] * in->dz[c];
+    const double ri = kUniform ? u.ri : in->ri[c], rj = kUniform ? u.rj : in->rj[c];
+    const double dx = X[j3] - X[i3], dy = X[j3 + 1] - X[i3 + 1], dz = X[j3 + 2] - X[i3 + 2];
+    const double dist2 = dx * dx + dy * dy + dz * dz;
     const bool touch = (dist2 < rs * rs) & (dist2 > 0.0);
     const double dist = std::sqrt(dist2);
     const double inv = 1.0 / (touch ? dist : 1.0);
-    const double n0 = in->dx[c] * inv, n1 = in->dy[c] * inv, n2 = in->dz[c] * inv;
+    const double n0 = dx * inv, n1 = dy * inv, n2 = dz * inv;
     const double dn = touch ? rs - dist : 0.0;
-    const double a0 = in->ax[c], a1 = in->ay[c], a2 = in->az[c];
-    const double u0 = in->vx[c] + (a1 * n2 - a2 * n1);
-    const double u1 = in->vy[c] + (a2 * n0 - a0 * n2);
-    const double u2 = in->vz[c] + (a0 * n1 - a1 * n0);
+    const double wi0 = W[i3], wi1 = W[i3 + 1], wi2 = W[i3 + 2];
+    const double wj0 = W[j3], wj1 = W[j3 + 1], wj2 = W[j3 + 2];
+    const double a0 = ri * wi0 + rj * wj0, a1 = ri * wi1 + rj * wj1, a2 = ri * wi2 + rj * wj2;
+    const double u0 = (V[i3] - V[j3]) + (a1 * n2 - a2 * n1);
+    const double u1 = (V[i3 + 1] - V[j3 + 1]) + (a2 * n0 - a0 * n2);
+    const double u2 = (V[i3 + 2] - V[j3 + 2]) + (a0 * n1 - a1 * n0);
+    const double hx = H[3 * c], hy = H[3 * c + 1], hz = H[3 * c + 2];
     const double vn = u0 * n0 + u1 * n1 + u2 * n2;
     const double vt0 = u0 - vn * n0, vt1 = u1 - vn * n1, vt2 = u2 - vn * n2;
     // Table 1 stiffness and damping
@@ -103,10 +117,10 @@ inline __attribute__((always_inline)) void lawBody(int n, double dt, const Block
     const double gn = (kUniform ? u.gn : in->gn[c]) * q, gt = (kUniform ? u.gt : in->gt[c]) * q;
     const double fnMag = kn * dn + gn * vn;  // > 0: repulsive (eq. 4)
     // tangential overlap: projected onto the current tangent plane, then integrated
-    const double hn = in->hx[c] * n0 + in->hy[c] * n1 + in->hz[c] * n2;
-    const double h0 = in->hx[c] - hn * n0 + vt0 * dt;
-    const double h1 = in->hy[c] - hn * n1 + vt1 * dt;
-    const double h2 = in->hz[c] - hn * n2 + vt2 * dt;
+    const double hn = hx * n0 + hy * n1 + hz * n2;
+    const double h0 = hx - hn * n0 + vt0 * dt;
+    const double h1 = hy - hn * n1 + vt1 * dt;
+    const double h2 = hz - hn * n2 + vt2 * dt;
     double ft0 = -kt * h0 - gt * vt0, ft1 = -kt * h1 - gt * vt1, ft2 = -kt * h2 - gt * vt2;
     const double ftm2 = ft0 * ft0 + ft1 * ft1 + ft2 * ft2;
     const double lim = (kUniform ? u.mus : in->mus[c]) * std::fabs(fnMag);
@@ -126,7 +140,7 @@ inline __attribute__((always_inline)) void lawBody(int n, double dt, const Block
     const double c0 = n1 * ft2 - n2 * ft1, c1 = n2 * ft0 - n0 * ft2, c2 = n0 * ft1 - n1 * ft0;
     double mr0 = 0, mr1 = 0, mr2 = 0;
     if (kRolling) {  // eq. (7), constant torque, w_r projected on the tangent plane
-      double wr0 = in->wx[c], wr1 = in->wy[c], wr2 = in->wz[c];
+      double wr0 = wi0 - wj0, wr1 = wi1 - wj1, wr2 = wi2 - wj2;
       const double wn = wr0 * n0 + wr1 * n1 + wr2 * n2;
       wr0 -= wn * n0;
       wr1 -= wn * n1;
@@ -140,7 +154,6 @@ inline __attribute__((always_inline)) void lawBody(int n, double dt, const Block
       mr1 = scr * wr1;
       mr2 = scr * wr2;
     }
-    const double ri = kUniform ? u.ri : in->ri[c], rj = kUniform ? u.rj : in->rj[c];
     out->tix[c] = touch ? ri * c0 + mr0 : 0.0;
     out->tiy[c] = touch ? ri * c1 + mr1 : 0.0;
     out->tiz[c] = touch ? ri * c2 + mr2 : 0.0;
@@ -154,9 +167,9 @@ inline __attribute__((always_inline)) void lawBody(int n, double dt, const Block
 
 #define DEM_LAW_BLOCK(NAME, UNIFORM, ROLLING)                                                   \
   __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4"))) void NAME(      \
-      int n, double dt, const BlockIn* __restrict in, const UniformPair& u,                    \
-      BlockOut* __restrict out) {                                                              \
-    lawBody<UNIFORM, ROLLING>(n, dt, in, u, out);                                              \
+      int n, double dt, const BlockSource& src, const BlockIn* __restrict in,                  \
+      const UniformPair& u, BlockOut* __restrict out) {                                        \
+    lawBody<UNIFORM, ROLLING>(n, dt, src.X, src.V, src.W, src.ci, src.cj, src.h, in, u, out);  \
   }
 DEM_LAW_BLOCK(lawUniformRolling, true, true)
 DEM_LAW_BLOCK(lawUniform, true, false)
@@ -230,11 +243,9 @@ inline int scatterBlock(int nc, int e0, const BlockOut& out, const int* __restri
 }
 
 /// Pairs of the rows of one thread range. Reactions on particles of later ranges are deferred.
+/// The inner entries of the range are consecutive; a block is simply entries [e0, e0 + nc).
 template <bool kSingleMaterial, bool kMono>
 void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, double& maxOvOut) {
-  const double* X = s.x[0].data();
-  const double* V = s.v[0].data();
-  const double* W = s.w[0].data();
   double* F = s.f[0].data();
   double* T = s.t[0].data();
   double* H = s.innerH.empty() ? nullptr : s.innerH[0].data();
@@ -243,7 +254,7 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
   const int* mat = s.mat.data();
   int* cc = s.contactCount.data();
   const int* J = s.innerJ.data();
-  const int* inner = s.innerStart.data();
+  const int* I = s.innerI.data();
   const std::size_t nm = s.materials.size();
   const PairConstants* table = s.pairTable.data();
   const bool rolling = s.settings.rollingModel == "constantTorque";
@@ -263,88 +274,57 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
   }
   BlockIn& in = *static_cast<BlockIn*>(ps.in.get());
   BlockOut& out = *static_cast<BlockOut*>(ps.out.get());
-  int* ci = ps.ci;
-  int* cj = ps.cj;
   std::size_t contacts = 0;
   double maxOv = 0;
   const int b0 = s.rowBegin[range], b1 = s.rowBegin[range + 1];
   std::vector<Deferred>& def = s.deferred[range];
   def.clear();
-  int nc = 0;
-  const int eLast = std::max(inner[b1] - 1, 0);
-  int e0 = inner[b0];  // inner entry of the first candidate in the block (they are consecutive)
-  auto flush = [&]() {
+  const int eBegin = s.innerStart[b0], eEnd = s.innerStart[b1];
+  BlockSource src{s.x[0].data(), s.v[0].data(), s.w[0].data(), nullptr, nullptr, nullptr};
+  for (int e0 = eBegin; e0 < eEnd; e0 += kBlock) {
+    const int nc = std::min(kBlock, eEnd - e0);
+    const int* ci = I + e0;
+    const int* cj = J + e0;
+    // the scatter of this block adds to F_j, T_j: fetch them while the law runs
+    for (int c = 0; c < nc; ++c) {
+      __builtin_prefetch(F + 3 * cj[c], 1);
+      __builtin_prefetch(T + 3 * cj[c], 1);
+    }
+    if (!kUniform)
+      for (int c = 0; c < nc; ++c) {
+        const int i = ci[c], j = cj[c];
+        const double ri = R[i], rj = kMono ? ri : R[j];
+        const double rs = ri + rj;
+        in.rs[c] = rs;
+        in.rStar[c] = ri * rj / rs;
+        in.mStar[c] = M[i] * M[j] / (M[i] + M[j]);
+        in.ri[c] = ri;
+        in.rj[c] = rj;
+        const PairConstants& pc = table[(kSingleMaterial ? s.monoMaterial : mat[i]) * nm +
+                                        (kSingleMaterial ? s.monoMaterial : mat[j])];
+        in.kn[c] = pc.knFactor;
+        in.kt[c] = pc.ktFactor;
+        in.gn[c] = pc.gnFactor;
+        in.gt[c] = pc.gtFactor;
+        in.mus[c] = pc.muS;
+        in.mur[c] = pc.muR;
+      }
+    src.ci = ci;
+    src.cj = cj;
+    src.h = H + 3 * std::size_t(e0);
     if (kUniform) {
       if (rolling)
-        lawUniformRolling(nc, dt, &in, up, &out);
+        lawUniformRolling(nc, dt, src, &in, up, &out);
       else
-        lawUniform(nc, dt, &in, up, &out);
+        lawUniform(nc, dt, src, &in, up, &out);
     } else {
       if (rolling)
-        lawPerPairRolling(nc, dt, &in, up, &out);
+        lawPerPairRolling(nc, dt, src, &in, up, &out);
       else
-        lawPerPair(nc, dt, &in, up, &out);
+        lawPerPair(nc, dt, src, &in, up, &out);
     }
     contacts += std::size_t(scatterBlock(nc, e0, out, ci, cj, b1, F, T, H, cc, def, maxOv));
-    e0 += nc;
-    nc = 0;
-  };
-  for (int i = b0; i < b1; ++i) {
-    const double xi0 = X[3 * i], xi1 = X[3 * i + 1], xi2 = X[3 * i + 2];
-    const double vi0 = V[3 * i], vi1 = V[3 * i + 1], vi2 = V[3 * i + 2];
-    const double wi0 = W[3 * i], wi1 = W[3 * i + 1], wi2 = W[3 * i + 2];
-    const double ri = R[i], mi = M[i];
-    // gather every contact candidate of row i into the block (the law masks the ones that do
-    // not touch; a pair that does not touch loses its history)
-    for (int e = inner[i]; e < inner[i + 1]; ++e) {
-      const int j = J[e];
-      // the scatter of this block will add to F_j, T_j; a later candidate will read x, v, w
-      __builtin_prefetch(F + 3 * j, 1);
-      __builtin_prefetch(T + 3 * j, 1);
-      const int jp = J[std::min(e + kPrefetch, eLast)];
-      __builtin_prefetch(X + 3 * jp);
-      __builtin_prefetch(V + 3 * jp);
-      __builtin_prefetch(W + 3 * jp);
-      const double rj = kMono ? ri : R[j];
-      const double* h = H + 3 * e;
-      in.dx[nc] = X[3 * j] - xi0;
-      in.dy[nc] = X[3 * j + 1] - xi1;
-      in.dz[nc] = X[3 * j + 2] - xi2;
-      in.vx[nc] = vi0 - V[3 * j];
-      in.vy[nc] = vi1 - V[3 * j + 1];
-      in.vz[nc] = vi2 - V[3 * j + 2];
-      in.ax[nc] = ri * wi0 + rj * W[3 * j];
-      in.ay[nc] = ri * wi1 + rj * W[3 * j + 1];
-      in.az[nc] = ri * wi2 + rj * W[3 * j + 2];
-      in.wx[nc] = wi0 - W[3 * j];
-      in.wy[nc] = wi1 - W[3 * j + 1];
-      in.wz[nc] = wi2 - W[3 * j + 2];
-      in.hx[nc] = h[0];
-      in.hy[nc] = h[1];
-      in.hz[nc] = h[2];
-      if (!kUniform) {
-        const double rs = ri + rj;
-        in.rs[nc] = rs;
-        in.rStar[nc] = ri * rj / rs;
-        in.mStar[nc] = mi * M[j] / (mi + M[j]);
-        in.ri[nc] = ri;
-        in.rj[nc] = rj;
-        const PairConstants& pc =
-            table[(kSingleMaterial ? s.monoMaterial : mat[i]) * nm +
-                  (kSingleMaterial ? s.monoMaterial : mat[j])];
-        in.kn[nc] = pc.knFactor;
-        in.kt[nc] = pc.ktFactor;
-        in.gn[nc] = pc.gnFactor;
-        in.gt[nc] = pc.gtFactor;
-        in.mus[nc] = pc.muS;
-        in.mur[nc] = pc.muR;
-      }
-      ci[nc] = i;
-      cj[nc] = j;
-      if (++nc == kBlock) flush();
-    }
   }
-  if (nc) flush();
   contactsOut = contacts;
   maxOvOut = maxOv;
 }

@@ -146,6 +146,7 @@ void SystemImpl::rebuildInner() {
   for (int i = 0; i < n; ++i) innerStart[i + 1] = innerStart[i] + count[i + 1];
   innerK.resize(innerStart[n]);
   innerJ.resize(innerStart[n]);
+  innerI.resize(innerStart[n]);
   innerH.resize(innerStart[n]);
   // the contact loop reads the partner and the history of each candidate from these compact,
   // sequential copies; a pair left out cannot touch before the next build: its history is 0
@@ -156,6 +157,7 @@ void SystemImpl::rebuildInner() {
       if (keep(i, k)) {
         innerK[q] = k;
         innerJ[q] = nbrJ[k];
+        innerI[q] = i;
         innerH[q] = nbrHist[k];
         ++q;
       } else {

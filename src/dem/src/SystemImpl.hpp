@@ -115,6 +115,7 @@ class SystemImpl {
   /// inner list: the entries k of the Verlet list whose pair is within R_i + R_j + innerSkin
   std::vector<int> innerStart, innerK;
   std::vector<int> innerJ;     ///< partner of each inner entry (= nbrJ[innerK[e]])
+  std::vector<int> innerI;     ///< row (particle i) of each inner entry
   /// tangential overlap of each inner entry: while innerHistoryLive, the copy the contact loop
   /// advances; syncInnerHistory() writes it back to nbrHist (rebuilds, restart)
   std::vector<Vec3> innerH;
@@ -140,7 +141,6 @@ class SystemImpl {
   /// per thread: the contact block buffers of ContactForce.cpp (scratch, not state)
   struct PairScratch {
     std::shared_ptr<void> in, out;
-    int ci[64], cj[64];
   };
   int maxRow = 0;  ///< longest neighbour row
   std::vector<PairScratch> pairScratch;
