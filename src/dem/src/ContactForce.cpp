@@ -389,10 +389,10 @@ double SystemImpl::forces(double dtHistory, bool kick) {
     if (nr > 1) {
 #pragma omp barrier
     }
-    double dummy = 0, dummy2 = 0;
+    double dummy = 0;
     for (int rg = tid; rg < nr; rg += nth) {
       applyDeferred(rg);
-      if (kick) kickRange(rg, false, dummy, dummy2);
+      if (kick) kickRange(rg, false, dummy);
     }
   }
   timings.pairs += tPairs;

@@ -166,6 +166,10 @@ void SystemImpl::rebuildInner() {
   }
   innerHistoryLive = true;
   xInner = x;
+  double d2 = 0;
+#pragma omp parallel for schedule(static) num_threads(nThreads) reduction(max : d2)
+  for (int i = 0; i < n; ++i) d2 = std::max(d2, (x[i] - xRef[i]).squaredNorm());
+  innerRefDisp = std::sqrt(d2);
   innerValid = true;
 }
 

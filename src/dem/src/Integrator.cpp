@@ -26,7 +26,9 @@ namespace dem {
 
 double SystemImpl::maxDisplacement2() const {
   double d = 0;
-  for (std::size_t i = 0; i < size(); ++i) d = std::max(d, (x[i] - xRef[i]).squaredNorm());
+  const int n = int(size());
+#pragma omp parallel for schedule(static) num_threads(nThreads) reduction(max : d)
+  for (int i = 0; i < n; ++i) d = std::max(d, (x[i] - xRef[i]).squaredNorm());
   return d;
 }
 
@@ -41,6 +43,9 @@ void SystemImpl::prepareDrag() {
                     " must be finite and >= 0");
       hasDrag = true;
     }
+  hasExternal = false;
+  for (int i = 0; i < n && !hasExternal; ++i)
+    hasExternal = fExt[i] != Vec3::Zero() || tExt[i] != Vec3::Zero();
   dragPhi.assign(n, h);
   if (!hasDrag) return;
   for (int i = 0; i < n; ++i)
@@ -71,8 +76,8 @@ inline double since(Clock::time_point& t0) {
 }
 }  // namespace
 
-template <bool kDrag>
-static void kickT(SystemImpl& s, int i0, int i1, bool drift, double& disp2, double& dispIn2) {
+template <bool kDrag, bool kExternal>
+static void kickT(SystemImpl& s, int i0, int i1, bool drift, double& dispIn2) {
   const double dt = s.settings.timeStep;
   const double h = 0.5 * dt;
   const Vec3 g = s.settings.gravity;
@@ -90,21 +95,34 @@ static void kickT(SystemImpl& s, int i0, int i1, bool drift, double& disp2, doub
     s.w[i] += (h * s.invI[i]) * s.t[i];
     if (drift) {
       s.x[i] += dt * s.v[i];
-      disp2 = std::max(disp2, (s.x[i] - s.xRef[i]).squaredNorm());
+      // only the inner list's displacement is checked per particle and step; the Verlet list's
+      // follows from it (stepOnce)
       dispIn2 = std::max(dispIn2, (s.x[i] - s.xInner[i]).squaredNorm());
-      s.f[i] = s.m[i] * g + s.fExt[i];
-      s.t[i] = s.tExt[i];
+      if (kExternal) {
+        s.f[i] = s.m[i] * g + s.fExt[i];
+        s.t[i] = s.tExt[i];
+      } else {
+        s.f[i] = s.m[i] * g;
+        s.t[i].setZero();
+      }
       s.contactCount[i] = 0;
     }
   }
 }
 
-void SystemImpl::kickRange(int range, bool drift, double& disp2, double& dispIn2) {
+void SystemImpl::kickRange(int range, bool drift, double& dispIn2) {
   const int i0 = rowBegin[range], i1 = rowBegin[range + 1];
-  if (hasDrag)
-    kickT<true>(*this, i0, i1, drift, disp2, dispIn2);
-  else
-    kickT<false>(*this, i0, i1, drift, disp2, dispIn2);
+  if (hasDrag) {
+    if (hasExternal)
+      kickT<true, true>(*this, i0, i1, drift, dispIn2);
+    else
+      kickT<true, false>(*this, i0, i1, drift, dispIn2);
+  } else {
+    if (hasExternal)
+      kickT<false, true>(*this, i0, i1, drift, dispIn2);
+    else
+      kickT<false, false>(*this, i0, i1, drift, dispIn2);
+  }
 }
 
 void SystemImpl::stepOnce() {
@@ -118,17 +136,23 @@ void SystemImpl::stepOnce() {
     forcesValid = true;
   }
   Clock::time_point t0 = Clock::now();
-  double disp2 = 0, dispIn2 = 0;
+  double dispIn2 = 0;
   const int nr = nThreads;
-#pragma omp parallel num_threads(nr) reduction(max : disp2, dispIn2)
+#pragma omp parallel num_threads(nr) reduction(max : dispIn2)
   {
     const int tid = omp_get_thread_num(), nth = omp_get_num_threads();
-    for (int rg = tid; rg < nr; rg += nth) kickRange(rg, true, disp2, dispIn2);
+    for (int rg = tid; rg < nr; rg += nth) kickRange(rg, true, dispIn2);
   }
-  lastDisp2 = disp2;
   lastDispInner2 = dispIn2;
   timings.integrate += since(t0);
-  if (lastDisp2 > 0.25 * skin * skin) rebuildNeighbours();
+  // Verlet list: |x - xRef| <= |xInner - xRef| + |x - xInner| (innerRefDisp is the exact max of
+  // the first term, from the last inner build); only when this bound reaches skin/2 is the
+  // exact displacement computed, so the list is rebuilt exactly when some particle has moved
+  // more than skin/2, as if it were checked every step
+  if (innerRefDisp + std::sqrt(dispIn2) >= 0.5 * skin * (1 - 1e-9)) {
+    lastDisp2 = maxDisplacement2();
+    if (lastDisp2 > 0.25 * skin * skin) rebuildNeighbours();
+  }
   if (!innerValid || lastDispInner2 > 0.25 * innerSkin * innerSkin) rebuildInner();
   timings.neighbour += since(t0);
   const double inForces = forces(dt, true);  // contact forces and the closing half kick

@@ -104,6 +104,7 @@ class SystemImpl {
   std::vector<Vec3> xRef;       ///< positions at the last neighbour-list build
   std::vector<double> dragPhi;  ///< (1 - exp(-b h))/b per particle for this advance (scratch)
   bool hasDrag = false;
+  bool hasExternal = false;  ///< some fExt or tExt is non-zero (set by prepareDrag each advance)
   double lastDisp2 = 0;  ///< largest squared displacement since the last build (last drift)
   std::int64_t nextId = 0;
 
@@ -124,6 +125,7 @@ class SystemImpl {
   bool innerValid = false;
   double innerSkin = 0;
   double lastDispInner2 = 0;
+  double innerRefDisp = 0;  ///< max |xInner - xRef| at the last inner build
   bool listValid = false;
   double skin = 0;
   bool mono = false;  ///< all particles of one radius and mass (set at each build)
@@ -193,7 +195,7 @@ class SystemImpl {
   // Integrator.cpp
   void prepareDrag();
   void resetForces();
-  void kickRange(int range, bool drift, double& disp2, double& dispInner2);
+  void kickRange(int range, bool drift, double& dispInner2);
   void stepOnce();
   void advance(double dtOuter);
   double maxDisplacement2() const;
