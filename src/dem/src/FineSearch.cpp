@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 
 #include "CellGrid.hpp"
@@ -59,54 +60,75 @@ void SystemImpl::rebuildNeighbours() {
   CellGrid g;
   g.build(x, cellSize);
   const int nx = g.nc[0], ny = g.nc[1], nz = g.nc[2];
+  // positions and radii in cell order: the three cells kx-1 .. kx+1 of a row are consecutive,
+  // so each particle scans 9 contiguous stretches
+  std::vector<Vec3> xs(n);
+  std::vector<double> rs(n);
+#pragma omp parallel for schedule(static) num_threads(nThreads)
+  for (int q = 0; q < n; ++q) {
+    xs[q] = x[g.items[q]];
+    rs[q] = r[g.items[q]];
+  }
 
-  auto forCandidates = [&](int i, auto&& fn) {
-    const Vec3& xi = x[i];
-    const int cx = g.coord(xi[0], 0), cy = g.coord(xi[1], 1), cz = g.coord(xi[2], 2);
-    for (int kz = std::max(cz - 1, 0); kz <= std::min(cz + 1, nz - 1); ++kz)
-      for (int ky = std::max(cy - 1, 0); ky <= std::min(cy + 1, ny - 1); ++ky)
-        for (int kx = std::max(cx - 1, 0); kx <= std::min(cx + 1, nx - 1); ++kx) {
-          const int c = (kz * ny + ky) * nx + kx;
-          for (int q = g.start[c]; q < g.start[c + 1]; ++q) {
+  // --- one pass: each thread finds the rows of a contiguous chunk into its own buffer ---------
+  const int nt = std::max(1, std::min(nThreads, n));
+  std::vector<std::vector<int>> rowsJ(nt);
+  std::vector<int> count(n + 1, 0);
+#pragma omp parallel num_threads(nt)
+  {
+    const int tid = omp_get_thread_num();
+    const int i0 = int(std::int64_t(n) * tid / nt), i1 = int(std::int64_t(n) * (tid + 1) / nt);
+    std::vector<int>& buf = rowsJ[tid];
+    buf.clear();
+    buf.reserve(std::size_t(i1 - i0) * 8);
+    for (int i = i0; i < i1; ++i) {
+      const Vec3 xi = x[i];
+      const double ri = r[i];
+      const int cx = g.coord(xi[0], 0), cy = g.coord(xi[1], 1), cz = g.coord(xi[2], 2);
+      const int kx0 = std::max(cx - 1, 0), kx1 = std::min(cx + 1, nx - 1);
+      const std::size_t before = buf.size();
+      for (int kz = std::max(cz - 1, 0); kz <= std::min(cz + 1, nz - 1); ++kz)
+        for (int ky = std::max(cy - 1, 0); ky <= std::min(cy + 1, ny - 1); ++ky) {
+          const int row = (kz * ny + ky) * nx;
+          const int q1 = g.start[row + kx1 + 1];
+          for (int q = g.start[row + kx0]; q < q1; ++q) {
             const int j = g.items[q];
-            if (j <= i) continue;
-            const double cut = r[i] + r[j] + skin;
-            if ((x[j] - xi).squaredNorm() < cut * cut) fn(j);
+            const double cut = ri + rs[q] + skin;
+            const bool near = (j > i) & ((xs[q] - xi).squaredNorm() < cut * cut);
+            if (near) buf.push_back(j);
           }
         }
-  };
-
-  // --- count, offsets, fill (two passes keep the list compact and the build parallel) -------
-  std::vector<int> count(n + 1, 0);
-#pragma omp parallel for schedule(static) num_threads(nThreads)
-  for (int i = 0; i < n; ++i) {
-    int c = 0;
-    forCandidates(i, [&](int) { ++c; });
-    count[i + 1] = c;
+      std::sort(buf.begin() + std::ptrdiff_t(before), buf.end());
+      count[i + 1] = int(buf.size() - before);
+    }
   }
   nbrStart.assign(n + 1, 0);
-  for (int i = 0; i < n; ++i) nbrStart[i + 1] = nbrStart[i] + count[i + 1];
-  nbrJ.assign(nbrStart[n], 0);
   maxRow = 0;
-  for (int i = 0; i < n; ++i) maxRow = std::max(maxRow, count[i + 1]);
-  nbrHist.assign(nbrStart[n], Vec3::Zero());
-#pragma omp parallel for schedule(static) num_threads(nThreads)
   for (int i = 0; i < n; ++i) {
-    int k = nbrStart[i];
-    forCandidates(i, [&](int j) { nbrJ[k++] = j; });
-    std::sort(nbrJ.begin() + nbrStart[i], nbrJ.begin() + nbrStart[i + 1]);
+    nbrStart[i + 1] = nbrStart[i] + count[i + 1];
+    maxRow = std::max(maxRow, count[i + 1]);
+  }
+  nbrJ.resize(nbrStart[n]);
+  nbrHist.resize(nbrStart[n]);
+#pragma omp parallel num_threads(nt)
+  {
+    const int tid = omp_get_thread_num();
+    const int i0 = int(std::int64_t(n) * tid / nt), i1 = int(std::int64_t(n) * (tid + 1) / nt);
+    std::copy(rowsJ[tid].begin(), rowsJ[tid].end(), nbrJ.begin() + nbrStart[i0]);
     // history transfer: the pair (i, j) was (oi, oj) in the old list, stored in row min(oi, oj)
-    for (int k2 = nbrStart[i]; k2 < nbrStart[i + 1]; ++k2) {
-      const int oi = newToOld[i], oj = newToOld[nbrJ[k2]];
-      if (oi >= oldN || oj >= oldN) continue;
-      const int a = std::min(oi, oj), b = std::max(oi, oj);
-      for (int q = oldStart[a]; q < oldStart[a + 1]; ++q)
-        if (oldJ[q] == b) {
-          // the stored overlap is that of the row particle relative to its partner
-          nbrHist[k2] = (a == oi) ? oldHist[q] : Vec3(-oldHist[q]);
-          break;
-        }
-    }
+    for (int i = i0; i < i1; ++i)
+      for (int k2 = nbrStart[i]; k2 < nbrStart[i + 1]; ++k2) {
+        nbrHist[k2] = Vec3::Zero();
+        const int oi = newToOld[i], oj = newToOld[nbrJ[k2]];
+        if (oi >= oldN || oj >= oldN) continue;
+        const int a = std::min(oi, oj), b = std::max(oi, oj);
+        for (int q = oldStart[a]; q < oldStart[a + 1]; ++q)
+          if (oldJ[q] == b) {
+            // the stored overlap is that of the row particle relative to its partner
+            nbrHist[k2] = (a == oi) ? oldHist[q] : Vec3(-oldHist[q]);
+            break;
+          }
+      }
   }
 
   xRef = x;
@@ -130,16 +152,22 @@ void SystemImpl::rebuildInner() {
   double rmax = 0;
   for (double ri : r) rmax = std::max(rmax, ri);
   innerSkin = std::min(settings.innerSkinFraction, settings.skinFraction) * 2 * rmax;
-  auto keep = [&](int i, int k) {
-    const int j = nbrJ[k];
-    const double cut = r[i] + r[j] + innerSkin;
-    return (x[j] - x[i]).squaredNorm() < cut * cut;
-  };
+  // pass 1: which Verlet entries are within R_i + R_j + innerSkin (one byte each), row counts
+  std::vector<std::uint8_t> keep(nbrStart[n]);
   std::vector<int> count(n + 1, 0);
+  const double* X = x[0].data();
 #pragma omp parallel for schedule(static) num_threads(nThreads)
   for (int i = 0; i < n; ++i) {
     int c = 0;
-    for (int k = nbrStart[i]; k < nbrStart[i + 1]; ++k) c += keep(i, k);
+    const double xi0 = X[3 * i], xi1 = X[3 * i + 1], xi2 = X[3 * i + 2], ri = r[i];
+    for (int k = nbrStart[i]; k < nbrStart[i + 1]; ++k) {
+      const int j = nbrJ[k];
+      const double d0 = X[3 * j] - xi0, d1 = X[3 * j + 1] - xi1, d2 = X[3 * j + 2] - xi2;
+      const double cut = ri + r[j] + innerSkin;
+      const bool in = d0 * d0 + d1 * d1 + d2 * d2 < cut * cut;
+      keep[k] = in;
+      c += in;
+    }
     count[i + 1] = c;
   }
   innerStart.assign(n + 1, 0);
@@ -148,13 +176,13 @@ void SystemImpl::rebuildInner() {
   innerJ.resize(innerStart[n]);
   innerI.resize(innerStart[n]);
   innerH.resize(innerStart[n]);
-  // the contact loop reads the partner and the history of each candidate from these compact,
-  // sequential copies; a pair left out cannot touch before the next build: its history is 0
+  // pass 2: the contact loop reads the partner and the history of each candidate from these
+  // compact, sequential copies; a pair left out cannot touch before the next build: history 0
 #pragma omp parallel for schedule(static) num_threads(nThreads)
   for (int i = 0; i < n; ++i) {
     int q = innerStart[i];
     for (int k = nbrStart[i]; k < nbrStart[i + 1]; ++k)
-      if (keep(i, k)) {
+      if (keep[k]) {
         innerK[q] = k;
         innerJ[q] = nbrJ[k];
         innerI[q] = i;
