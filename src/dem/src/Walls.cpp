@@ -74,8 +74,22 @@ template <bool kRolling>
 void wallKernel(SystemImpl& s, Wall& wl, int k0, int k1, double dt, std::size_t& cnt, double& mo) {
   const PairConstants* table = s.pairTable.data();
   const std::size_t nm = s.materials.size();
+  const int* near = wl.near.data();
   for (int k = k0; k < k1; ++k) {
-    const int i = wl.near[k];
+    const int i = near[k];
+    {  // the near particles are spread over the whole storage: fetch a few entries ahead
+      const int ip = near[std::min(k + 8, k1 - 1)];
+      __builtin_prefetch(s.x[ip].data());
+      __builtin_prefetch(s.v[ip].data());
+      __builtin_prefetch(s.w[ip].data());
+      __builtin_prefetch(s.r.data() + ip);
+      __builtin_prefetch(s.m.data() + ip);
+      __builtin_prefetch(s.mat.data() + ip);
+      __builtin_prefetch(s.f[ip].data(), 1);
+      __builtin_prefetch(s.t[ip].data(), 1);
+      __builtin_prefetch(s.contactCount.data() + ip, 1);
+      __builtin_prefetch(wl.history[ip].data(), 1);
+    }
     double dn;
     Vec3 n;
     wallGeometry(wl, s, k, i, dn, n);
