@@ -41,7 +41,7 @@ void CellGrid::build(const std::vector<Vec3>& x, double cellSize) {
   }
   for (std::size_t c = 0; c < nCells; ++c) start[c + 1] += start[c];
   items.resize(n);
-  std::vector<int> fill(start.begin(), start.end() - 1);
+  fill.assign(start.begin(), start.end() - 1);
   for (std::size_t i = 0; i < n; ++i) items[fill[cellOf[i]]++] = int(i);
 }
 

@@ -20,6 +20,7 @@ struct CellGrid {
   std::vector<int> start;   ///< CSR offsets, size nCells + 1
   std::vector<int> items;   ///< point indices cell by cell
   std::vector<int> cellOf;  ///< cell of each point
+  std::vector<int> fill;    ///< scratch of build()
 
   /// Bin the points with (at least) the given cell size.
   void build(const std::vector<Vec3>& x, double cellSize);

@@ -37,8 +37,10 @@ void SystemImpl::rebuildNeighbours() {
   skin = settings.skinFraction * 2 * rmax;
   const double cellSize = std::max(2 * rmax + skin, 1e-300);
 
+  NeighbourScratch& sc = nbrScratch;
   // --- optional re-ordering along the cells (memory locality) -------------------------------
-  std::vector<int> newToOld(n);
+  std::vector<int>& newToOld = sc.newToOld;
+  newToOld.resize(n);
   std::iota(newToOld.begin(), newToOld.end(), 0);
   const bool reorder =
       settings.reorderEvery > 0 && rebuildsSinceReorder % std::uint64_t(settings.reorderEvery) == 0;
@@ -48,22 +50,25 @@ void SystemImpl::rebuildNeighbours() {
   }
   ++rebuildsSinceReorder;
 
-  // --- keep the old list for the history transfer -------------------------------------------
-  std::vector<int> oldStart, oldJ;
-  std::vector<Vec3> oldHist;
-  oldStart.swap(nbrStart);
-  oldJ.swap(nbrJ);
-  oldHist.swap(nbrHist);
+  // --- keep the old list for the history transfer (the buffers swap roles each build) -------
+  sc.oldStart.swap(nbrStart);
+  sc.oldJ.swap(nbrJ);
+  sc.oldHist.swap(nbrHist);
+  const std::vector<int>& oldStart = sc.oldStart;
+  const std::vector<int>& oldJ = sc.oldJ;
+  const std::vector<Vec3>& oldHist = sc.oldHist;
   const int oldN = oldStart.empty() ? 0 : int(oldStart.size()) - 1;
 
   // --- cell lists ----------------------------------------------------------------------------
-  CellGrid g;
+  CellGrid& g = sc.grid;
   g.build(x, cellSize);
   const int nx = g.nc[0], ny = g.nc[1], nz = g.nc[2];
   // positions and radii in cell order: the three cells kx-1 .. kx+1 of a row are consecutive,
   // so each particle scans 9 contiguous stretches
-  std::vector<Vec3> xs(n);
-  std::vector<double> rs(n);
+  std::vector<Vec3>& xs = sc.xs;
+  std::vector<double>& rs = sc.rs;
+  xs.resize(n);
+  rs.resize(n);
 #pragma omp parallel for schedule(static) num_threads(nThreads)
   for (int q = 0; q < n; ++q) {
     xs[q] = x[g.items[q]];
@@ -72,37 +77,43 @@ void SystemImpl::rebuildNeighbours() {
 
   // --- one pass: each thread finds the rows of a contiguous chunk into its own buffer ---------
   const int nt = std::max(1, std::min(nThreads, n));
-  std::vector<std::vector<int>> rowsJ(nt);
-  std::vector<int> count(n + 1, 0);
+  sc.rowsJ.resize(nt);
+  std::vector<int>& count = sc.count;
+  count.assign(n + 1, 0);
 #pragma omp parallel num_threads(nt)
   {
     const int tid = omp_get_thread_num();
     const int i0 = int(std::int64_t(n) * tid / nt), i1 = int(std::int64_t(n) * (tid + 1) / nt);
-    std::vector<int>& buf = rowsJ[tid];
-    buf.clear();
-    buf.reserve(std::size_t(i1 - i0) * 8);
+    std::vector<int>& buf = sc.rowsJ[tid];
+    std::size_t len = 0;
     for (int i = i0; i < i1; ++i) {
       const Vec3 xi = x[i];
       const double ri = r[i];
       const int cx = g.coord(xi[0], 0), cy = g.coord(xi[1], 1), cz = g.coord(xi[2], 2);
       const int kx0 = std::max(cx - 1, 0), kx1 = std::min(cx + 1, nx - 1);
-      const std::size_t before = buf.size();
+      const std::size_t before = len;
       for (int kz = std::max(cz - 1, 0); kz <= std::min(cz + 1, nz - 1); ++kz)
         for (int ky = std::max(cy - 1, 0); ky <= std::min(cy + 1, ny - 1); ++ky) {
           const int row = (kz * ny + ky) * nx;
-          const int q1 = g.start[row + kx1 + 1];
-          for (int q = g.start[row + kx0]; q < q1; ++q) {
+          const int q0 = g.start[row + kx0], q1 = g.start[row + kx1 + 1];
+          if (buf.size() < len + std::size_t(q1 - q0)) buf.resize(2 * (len + (q1 - q0)) + 64);
+          int* out = buf.data() + len;
+          int m = 0;
+          for (int q = q0; q < q1; ++q) {  // branch-free: write always, keep if near
             const int j = g.items[q];
             const double cut = ri + rs[q] + skin;
-            const bool near = (j > i) & ((xs[q] - xi).squaredNorm() < cut * cut);
-            if (near) buf.push_back(j);
+            const double d0 = xs[q][0] - xi[0], d1 = xs[q][1] - xi[1], d2 = xs[q][2] - xi[2];
+            out[m] = j;
+            m += (j > i) & (d0 * d0 + d1 * d1 + d2 * d2 < cut * cut);
           }
+          len += std::size_t(m);
         }
-      std::sort(buf.begin() + std::ptrdiff_t(before), buf.end());
-      count[i + 1] = int(buf.size() - before);
+      std::sort(buf.begin() + std::ptrdiff_t(before), buf.begin() + std::ptrdiff_t(len));
+      count[i + 1] = int(len - before);
     }
   }
-  nbrStart.assign(n + 1, 0);
+  nbrStart.resize(n + 1);
+  nbrStart[0] = 0;
   maxRow = 0;
   for (int i = 0; i < n; ++i) {
     nbrStart[i + 1] = nbrStart[i] + count[i + 1];
@@ -114,7 +125,8 @@ void SystemImpl::rebuildNeighbours() {
   {
     const int tid = omp_get_thread_num();
     const int i0 = int(std::int64_t(n) * tid / nt), i1 = int(std::int64_t(n) * (tid + 1) / nt);
-    std::copy(rowsJ[tid].begin(), rowsJ[tid].end(), nbrJ.begin() + nbrStart[i0]);
+    std::copy(sc.rowsJ[tid].begin(), sc.rowsJ[tid].begin() + (nbrStart[i1] - nbrStart[i0]),
+              nbrJ.begin() + nbrStart[i0]);
     // history transfer: the pair (i, j) was (oi, oj) in the old list, stored in row min(oi, oj)
     for (int i = i0; i < i1; ++i)
       for (int k2 = nbrStart[i]; k2 < nbrStart[i + 1]; ++k2) {
@@ -153,8 +165,10 @@ void SystemImpl::rebuildInner() {
   for (double ri : r) rmax = std::max(rmax, ri);
   innerSkin = std::min(settings.innerSkinFraction, settings.skinFraction) * 2 * rmax;
   // pass 1: which Verlet entries are within R_i + R_j + innerSkin (one byte each), row counts
-  std::vector<std::uint8_t> keep(nbrStart[n]);
-  std::vector<int> count(n + 1, 0);
+  std::vector<std::uint8_t>& keep = nbrScratch.keep;
+  keep.resize(nbrStart[n]);
+  std::vector<int>& count = nbrScratch.count;
+  count.assign(n + 1, 0);
   const double* X = x[0].data();
 #pragma omp parallel for schedule(static) num_threads(nThreads)
   for (int i = 0; i < n; ++i) {
@@ -170,7 +184,8 @@ void SystemImpl::rebuildInner() {
     }
     count[i + 1] = c;
   }
-  innerStart.assign(n + 1, 0);
+  innerStart.resize(n + 1);
+  innerStart[0] = 0;
   for (int i = 0; i < n; ++i) innerStart[i + 1] = innerStart[i] + count[i + 1];
   innerK.resize(innerStart[n]);
   innerJ.resize(innerStart[n]);

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "CellGrid.hpp"
 #include "dem/System.hpp"
 
 namespace dem {
@@ -145,6 +146,16 @@ class SystemImpl {
     std::shared_ptr<void> in, out;
   };
   int maxRow = 0;  ///< longest neighbour row
+  /// Buffers of the list builds, kept between builds: fresh allocations of this size are pages
+  /// the kernel must fault in each time (tens of ms per build in a VM). Scratch, not state.
+  struct NeighbourScratch {
+    std::vector<int> newToOld, oldStart, oldJ, count;
+    std::vector<Vec3> oldHist, xs;
+    std::vector<double> rs;
+    std::vector<std::vector<int>> rowsJ;
+    std::vector<std::uint8_t> keep;
+    CellGrid grid;
+  } nbrScratch;
   std::vector<PairScratch> pairScratch;
 
   // ---- operations ----------------------------------------------------------------------------
