@@ -18,8 +18,8 @@
  * force, and so do we: the elastic normal force k_n dn (as cdt), and w_r = w_i - w_j projected
  * onto the tangent plane (rolling, not twisting, is resisted; cdt's default).
  *
- * Threads: thread t owns the rows [rowBegin[t], rowBegin[t+1]) (particles sorted along the
- * cells, so a contiguous slab of space). A pair whose partner j is in the same range is
+ * Threads: the rows are split into ranges [rowBegin[r], rowBegin[r+1]) (particles sorted along
+ * the cells, so a contiguous slab of space), one per thread, balanced on the work per row. A pair whose partner j is in the same range is
  * accumulated directly; otherwise its reaction is deferred and applied after a barrier, by the
  * owner of j, in range order. The sum order is therefore fixed for a given thread count:
  * results are deterministic. Pairs, walls, deferred reactions and the closing half kick share
@@ -368,43 +368,48 @@ void SystemImpl::applyDeferred(int range) {
 }
 
 double SystemImpl::forces(double dtHistory, bool kick) {
-  // One parallel region: pairs and walls of each thread's range, a barrier, the deferred
-  // reactions and (optionally) the closing half kick of the same range.
-  const int nr = nThreads;
+  // One parallel region: pairs and walls of each row range, a barrier, the deferred reactions
+  // and (optionally) the closing half kick of each range. Range r always goes to thread r
+  // (static): the same thread integrates and computes the forces of the same rows, so their
+  // data stay in its core's caches (handing ranges out dynamically measured 20% slower on 2
+  // threads). The deferred reactions are applied in range order: results are deterministic for
+  // a given thread count.
+  const int nr = int(rowBegin.size()) - 1;
   std::vector<std::size_t> pc(nr, 0), wc(nr, 0);
-  std::vector<double> po(nr, 0), wo(nr, 0);
-  double tPairs = 0, tWalls = 0;
-#pragma omp parallel num_threads(nr)
+  std::vector<double> po(nr, 0), wo(nr, 0), tp(nr, 0), tw(nr, 0);
+#pragma omp parallel num_threads(nThreads)
   {
-    const int tid = omp_get_thread_num(), nth = omp_get_num_threads();
-    auto c0 = std::chrono::steady_clock::now();
-    for (int rg = tid; rg < nr; rg += nth) pairRange(rg, dtHistory, pc[rg], po[rg]);
-    auto c1 = std::chrono::steady_clock::now();
-    for (int rg = tid; rg < nr; rg += nth) wallRange(rg, dtHistory, wc[rg], wo[rg]);
-    auto c2 = std::chrono::steady_clock::now();
-    if (tid == 0) {
-      tPairs = std::chrono::duration<double>(c1 - c0).count();
-      tWalls = std::chrono::duration<double>(c2 - c1).count();
+#pragma omp for schedule(static, 1)
+    for (int rg = 0; rg < nr; ++rg) {
+      const auto c0 = std::chrono::steady_clock::now();
+      pairRange(rg, dtHistory, pc[rg], po[rg]);
+      const auto c1 = std::chrono::steady_clock::now();
+      wallRange(rg, dtHistory, wc[rg], wo[rg]);
+      const auto c2 = std::chrono::steady_clock::now();
+      tp[rg] = std::chrono::duration<double>(c1 - c0).count();
+      tw[rg] = std::chrono::duration<double>(c2 - c1).count();
     }
-    if (nr > 1) {
-#pragma omp barrier
-    }
+    // (implicit barrier: every range's deferred list is complete)
     double dummy = 0;
-    for (int rg = tid; rg < nr; rg += nth) {
+#pragma omp for schedule(static, 1)
+    for (int rg = 0; rg < nr; ++rg) {
       applyDeferred(rg);
       if (kick) kickRange(rg, false, dummy);
     }
   }
-  timings.pairs += tPairs;
-  timings.walls += tWalls;
+  double tPairs = 0, tWalls = 0;  // mean busy time of a thread
   stats.contacts = 0;
   stats.wallContacts = 0;
   stats.maxOverlapRatio = 0;
   for (int rg = 0; rg < nr; ++rg) {
+    tPairs += tp[rg] / nThreads;
+    tWalls += tw[rg] / nThreads;
     stats.contacts += pc[rg];
     stats.wallContacts += wc[rg];
     stats.maxOverlapRatio = std::max(stats.maxOverlapRatio, std::max(po[rg], wo[rg]));
   }
+  timings.pairs += tPairs;
+  timings.walls += tWalls;
   return tPairs + tWalls;
 }
 

@@ -25,6 +25,7 @@ namespace dem {
 void SystemImpl::syncInnerHistory() {
   if (!innerHistoryLive) return;
   const int ne = int(innerK.size());
+#pragma omp parallel for schedule(static) num_threads(nThreads)
   for (int e = 0; e < ne; ++e) nbrHist[innerK[e]] = innerH[e];
 }
 
@@ -143,7 +144,9 @@ void SystemImpl::rebuildNeighbours() {
       }
   }
 
-  xRef = x;
+  xRef.resize(n);
+#pragma omp parallel for schedule(static) num_threads(nThreads)
+  for (int i = 0; i < n; ++i) xRef[i] = x[i];
   mono = n > 0;
   monoRadius = n > 0 ? r[0] : 0;
   monoMass = n > 0 ? m[0] : 0;
@@ -208,26 +211,37 @@ void SystemImpl::rebuildInner() {
       }
   }
   innerHistoryLive = true;
-  xInner = x;
+  xInner.resize(n);
   double d2 = 0;
 #pragma omp parallel for schedule(static) num_threads(nThreads) reduction(max : d2)
-  for (int i = 0; i < n; ++i) d2 = std::max(d2, (x[i] - xRef[i]).squaredNorm());
+  for (int i = 0; i < n; ++i) {
+    xInner[i] = x[i];
+    d2 = std::max(d2, (x[i] - xRef[i]).squaredNorm());
+  }
   innerRefDisp = std::sqrt(d2);
   innerValid = true;
 }
 
 void SystemImpl::partitionRows() {
-  deferred.resize(nThreads);
-  pairScratch.resize(nThreads);
+  // ranges balanced on the work per row: its Verlet entries, its integration and its wall
+  // near-list entries (a wall contact costs about three pair entries: its data are scattered)
+  const int nr = nThreads > 1 ? kRangesPerThread * nThreads : 1;
+  deferred.resize(nr);
+  pairScratch.resize(nr);
   const int n = int(size());
-  rowBegin.assign(nThreads + 1, n);
+  std::vector<double>& wsum = nbrScratch.weight;
+  wsum.assign(n + 1, 0.0);
+  for (const auto& wl : walls)
+    for (int i : wl.near) wsum[i + 1] += 3.0;
+  for (int i = 0; i < n; ++i)
+    wsum[i + 1] += wsum[i] + double(nbrStart[i + 1] - nbrStart[i]) + 2.0;
+  rowBegin.assign(nr + 1, n);
   rowBegin[0] = 0;
-  const double total = double(nbrStart[n]) + 2.0 * n;
   int row = 0;
-  for (int tt = 1; tt < nThreads; ++tt) {
-    const double target = total * tt / nThreads;
-    while (row < n && double(nbrStart[row]) + 2.0 * row < target) ++row;
-    rowBegin[tt] = row;
+  for (int rg = 1; rg < nr; ++rg) {
+    const double target = wsum[n] * rg / nr;
+    while (row < n && wsum[row] < target) ++row;
+    rowBegin[rg] = row;
   }
 }
 
@@ -242,6 +256,30 @@ void SystemImpl::buildWallNearLists() {
       for (double ri : r) rmax = std::max(rmax, ri);
       if (wl.mesh.bin <= 0) wl.mesh.buildBins(2 * rmax + skin);
       wl.nearTriStart.push_back(0);
+    }
+    if (wl.type != WallType::Stl) {
+      // plane and cylinder: an independent test per particle (in parallel), then in order
+      std::vector<std::uint8_t>& isNear = nbrScratch.keep;
+      isNear.resize(n);
+#pragma omp parallel for schedule(static) num_threads(nThreads)
+      for (int i = 0; i < n; ++i) {
+        const double reach = r[i] + skin;
+        const Vec3& p = x[i];
+        bool nearWall;
+        if (wl.type == WallType::Plane) {
+          const Vec3 d = p - wl.point;
+          const double sd = d.dot(wl.normal);
+          nearWall = sd < reach &&
+                     !(wl.halfExtent > 0 && (d - sd * wl.normal).norm() > wl.halfExtent + reach);
+        } else {
+          nearWall = !(p[2] < wl.zMin - reach || p[2] > wl.zMax + reach) &&
+                     wl.radius - std::hypot(p[0] - wl.cx, p[1] - wl.cy) < reach;
+        }
+        isNear[i] = nearWall;
+      }
+      for (int i = 0; i < n; ++i)
+        if (isNear[i]) wl.near.push_back(i);
+      continue;
     }
     for (int i = 0; i < n; ++i) {
       const double reach = r[i] + skin;

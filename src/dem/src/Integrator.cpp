@@ -137,12 +137,9 @@ void SystemImpl::stepOnce() {
   }
   Clock::time_point t0 = Clock::now();
   double dispIn2 = 0;
-  const int nr = nThreads;
-#pragma omp parallel num_threads(nr) reduction(max : dispIn2)
-  {
-    const int tid = omp_get_thread_num(), nth = omp_get_num_threads();
-    for (int rg = tid; rg < nr; rg += nth) kickRange(rg, true, dispIn2);
-  }
+  const int nr = int(rowBegin.size()) - 1;
+#pragma omp parallel for schedule(static, 1) num_threads(nThreads) reduction(max : dispIn2)
+  for (int rg = 0; rg < nr; ++rg) kickRange(rg, true, dispIn2);
   lastDispInner2 = dispIn2;
   timings.integrate += since(t0);
   // Verlet list: |x - xRef| <= |xInner - xRef| + |x - xInner| (innerRefDisp is the exact max of

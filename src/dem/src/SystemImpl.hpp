@@ -113,7 +113,9 @@ class SystemImpl {
   std::vector<int> nbrStart;  ///< size N+1
   std::vector<int> nbrJ;
   std::vector<Vec3> nbrHist;  ///< tangential overlap of i relative to j (eq. 4, 5)
-  std::vector<int> rowBegin;  ///< thread t owns rows [rowBegin[t], rowBegin[t+1])
+  /// row range r is [rowBegin[r], rowBegin[r+1]), handled by thread r % nThreads
+  std::vector<int> rowBegin;
+  static constexpr int kRangesPerThread = 1;
   /// inner list: the entries k of the Verlet list whose pair is within R_i + R_j + innerSkin
   std::vector<int> innerStart, innerK;
   std::vector<int> innerJ;     ///< partner of each inner entry (= nbrJ[innerK[e]])
@@ -140,7 +142,7 @@ class SystemImpl {
   bool forcesValid = false;  ///< f, t hold the forces at the current positions
   mutable bool setUpChecked = false;
   int nThreads = 1;
-  std::vector<std::vector<Deferred>> deferred;  ///< per thread (scratch, not state)
+  std::vector<std::vector<Deferred>> deferred;  ///< per row range (scratch, not state)
   /// per thread: the contact block buffers of ContactForce.cpp (scratch, not state)
   struct PairScratch {
     std::shared_ptr<void> in, out;
@@ -154,6 +156,7 @@ class SystemImpl {
     std::vector<double> rs;
     std::vector<std::vector<int>> rowsJ;
     std::vector<std::uint8_t> keep;
+    std::vector<double> weight;
     CellGrid grid;
   } nbrScratch;
   std::vector<PairScratch> pairScratch;
