@@ -8,6 +8,8 @@
  * usage: demBench [--beds alumina,alginate] [--n N] [--steps S] [--threads 1,2]
  *                 [--workdir DIR] [--liggghts 0|1] [--ligsteps S] [--lig2 0|1]
  *                 [--liggghts-dir DIR] [--pack-threads T] [--skin F] [--inner-skin F]
+ *                 [--repeat R]
+ *   --repeat R each configuration is timed R times (default 3), interleaved; the best counts
  *   --n N      particles per bed (default: the paper's count; smaller = a short version in the
  *              same D = 0.10 m column)
  *   The packed bed is cached in WORKDIR as a libdem restart (packing a full bed takes minutes);
@@ -166,6 +168,7 @@ int main(int argc, char** argv) {
   int steps = 2000, ligSteps = -1;
   bool lig = true, lig2 = false;
   int packThreads = 1;
+  int repeat = 3;
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string k = argv[a], v = argv[a + 1];
     if (k == "--beds")
@@ -184,6 +187,8 @@ int main(int argc, char** argv) {
       ligSteps = std::atoi(v.c_str());
     else if (k == "--lig2")
       lig2 = v != "0";
+    else if (k == "--repeat")
+      repeat = std::max(1, std::atoi(v.c_str()));
     else if (k == "--skin")
       gSkin = std::atof(v.c_str());
     else if (k == "--inner-skin")
@@ -229,39 +234,63 @@ int main(int argc, char** argv) {
           "max overlap/d %.4f\n",
           name.c_str(), bed.size(), bm.height, bm.solidFraction, bm.contactsPerParticle,
           bm.maxOverlapRatio);
+      // each configuration runs `repeat` times, interleaved (1 thread, 2 threads, LIGGGHTS, then
+      // again): on a shared machine the best of the runs is the one least disturbed by others
+      const std::vector<std::string> tlist = split(threads);
+      std::vector<double> best(tlist.size(), 0.0);
+      double ligBest = 0, ligCn = 0;
+      const std::string ligDirBed = workdir + "/liggghts_" + name + "_" + std::to_string(count);
+      for (int rep = 0; rep < repeat; ++rep) {
+        for (std::size_t q = 0; q < tlist.size(); ++q) {
+          const int t = std::atoi(tlist[q].c_str());
+          double cn;
+          dem::Timings tm;
+          std::uint64_t rb;
+          const double ps = timeOurs(restart, t, steps, cn, tm, rb);
+          best[q] = std::max(best[q], ps);
+          const double tot = tm.integrate + tm.neighbour + tm.pairs + tm.walls;
+          std::printf(
+              "[%s] run %d libdem   %d thread(s): %.4g particle-steps/s (%d steps, %.3f "
+              "contacts/p, %llu rebuilds) time split: pairs %.1f%% walls %.1f%% integrate "
+              "%.1f%% neighbour %.1f%%\n",
+              name.c_str(), rep + 1, t, ps, steps, cn, (unsigned long long)rb,
+              100 * tm.pairs / tot, 100 * tm.walls / tot, 100 * tm.integrate / tot,
+              100 * tm.neighbour / tot);
+          std::fflush(stdout);
+        }
+        if (lig) {
+          const double ps1 = timeLiggghts(bed, *b, ligDirBed, ligDir, ligSteps, 1, ligCn);
+          ligBest = std::max(ligBest, ps1);
+          std::printf("[%s] run %d LIGGGHTS 1 core  : %.4g particle-steps/s (%d steps, %.3f "
+                      "contacts/p)\n",
+                      name.c_str(), rep + 1, ps1, ligSteps, ligCn);
+          std::fflush(stdout);
+        }
+      }
       double ours1 = 0;
-      for (const std::string& ts : split(threads)) {
-        const int t = std::atoi(ts.c_str());
-        double cn;
-        dem::Timings tm;
-        std::uint64_t rb;
-        const double ps = timeOurs(restart, t, steps, cn, tm, rb);
-        if (t == 1) ours1 = ps;
-        const double tot = tm.integrate + tm.neighbour + tm.pairs + tm.walls;
-        std::printf(
-            "[%s] libdem   %d thread(s): %.4g particle-steps/s (%d steps, %.3f contacts/p, "
-            "%llu rebuilds) time split: pairs %.1f%% walls %.1f%% integrate %.1f%% "
-            "neighbour %.1f%%%s\n",
-            name.c_str(), t, ps, steps, cn, (unsigned long long)rb, 100 * tm.pairs / tot,
-            100 * tm.walls / tot, 100 * tm.integrate / tot, 100 * tm.neighbour / tot,
-            (t > 1 && ours1 > 0) ? (" speed-up vs 1 thread " + std::to_string(ps / ours1)).c_str()
-                                 : "");
-        std::fflush(stdout);
+      for (std::size_t q = 0; q < tlist.size(); ++q) {
+        const int t = std::atoi(tlist[q].c_str());
+        if (t == 1) ours1 = best[q];
+        std::printf("[%s] best of %d: libdem %d thread(s) %.4g particle-steps/s, %.3g s per "
+                    "simulated s%s\n",
+                    name.c_str(), repeat, t, best[q], double(bed.size()) / 1e-5 / best[q],
+                    (t > 1 && ours1 > 0)
+                        ? (", speed-up vs 1 thread " + std::to_string(best[q] / ours1)).c_str()
+                        : "");
       }
       if (lig) {
-        double cn = 0;
-        const std::string dir = workdir + "/liggghts_" + name + "_" + std::to_string(count);
-        const double ps1 = timeLiggghts(bed, *b, dir, ligDir, ligSteps, 1, cn);
-        std::printf("[%s] LIGGGHTS 1 core  : %.4g particle-steps/s (%d steps, %.3f contacts/p)\n",
-                    name.c_str(), ps1, ligSteps, cn);
-        if (ps1 > 0 && ours1 > 0)
-          std::printf("[%s] ratio libdem/LIGGGHTS on 1 core: %.2f\n", name.c_str(), ours1 / ps1);
+        std::printf("[%s] best of %d: LIGGGHTS 1 core %.4g particle-steps/s\n", name.c_str(),
+                    repeat, ligBest);
+        if (ligBest > 0 && ours1 > 0)
+          std::printf("[%s] ratio libdem/LIGGGHTS on 1 core: %.2f\n", name.c_str(),
+                      ours1 / ligBest);
         if (lig2) {
-          const double ps2 = timeLiggghts(bed, *b, dir, ligDir, ligSteps, 2, cn);
+          double cn2 = 0;
+          const double ps2 = timeLiggghts(bed, *b, ligDirBed, ligDir, ligSteps, 2, cn2);
           std::printf("[%s] LIGGGHTS 2 ranks : %.4g particle-steps/s\n", name.c_str(), ps2);
         }
-        std::fflush(stdout);
       }
+      std::fflush(stdout);
     }
   } catch (const dem::Error& e) {
     std::cerr << "demBench: " << e.what() << "\n";
