@@ -10,20 +10,27 @@
  *                 [--liggghts-dir DIR] [--pack-threads T] [--skin F] [--inner-skin F]
  *                 [--repeat R]
  *   --repeat R each configuration is timed R times (default 3), interleaved; the best counts
+ *   One thread runs pinned to core 0 (where LIGGGHTS is pinned: the ratio) and, when 2 threads
+ *   are asked for, also to core 1: on a VM the cores are not equally fast (10% apart here), so
+ *   the 2-thread rate is given against core 0 and against the mean of both cores.
  *   --n N      particles per bed (default: the paper's count; smaller = a short version in the
  *              same D = 0.10 m column)
  *   The packed bed is cached in WORKDIR as a libdem restart (packing a full bed takes minutes);
  *   LIGGGHTS reads the same bed as a data file and runs common.in from
  *   shared/bench/liggghts (the contact law and walls of the bench inputs).
  */
+#include <sched.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "dem/PackBed.hpp"
@@ -74,8 +81,27 @@ dem::PackSpec specFor(const Bed& b, std::size_t n) {
 /// --skin / --inner-skin (0: the defaults of dem::Settings)
 double gSkin = 0, gInnerSkin = 0;
 
-double timeOurs(const std::string& restart, int threads, int steps, double& contactsPerP,
-                dem::Timings& tm, std::uint64_t& rebuilds) {
+/// Pins the calling thread to one core while it lives (the 1-thread runs use core 0, the core
+/// LIGGGHTS is pinned to: on a VM the cores are not equally fast, a fair ratio needs the same).
+struct PinToCore {
+  cpu_set_t saved;
+  bool ok = false;
+  explicit PinToCore(int core) {
+    if (sched_getaffinity(0, sizeof saved, &saved) != 0) return;
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(core, &one);
+    ok = sched_setaffinity(0, sizeof one, &one) == 0;
+  }
+  ~PinToCore() {
+    if (ok) sched_setaffinity(0, sizeof saved, &saved);
+  }
+};
+
+double timeOurs(const std::string& restart, int threads, int core, int steps,
+                double& contactsPerP, dem::Timings& tm, std::uint64_t& rebuilds) {
+  std::unique_ptr<PinToCore> pin;
+  if (core >= 0) pin = std::make_unique<PinToCore>(core);
   dem::System s = dem::System::readRestart(restart);
   s.setThreads(threads);
   if (gSkin > 0 || gInnerSkin > 0)
@@ -236,26 +262,49 @@ int main(int argc, char** argv) {
           bm.maxOverlapRatio);
       // each configuration runs `repeat` times, interleaved (1 thread, 2 threads, LIGGGHTS, then
       // again): on a shared machine the best of the runs is the one least disturbed by others
-      const std::vector<std::string> tlist = split(threads);
-      std::vector<double> best(tlist.size(), 0.0);
+      // configurations: 1 thread pinned to core 0 (LIGGGHTS' core: the ratio), 1 thread pinned to
+      // core 1 when 2 threads are asked for (the cores of a VM need not be equally fast: the
+      // 2-thread run is judged against both), then the other thread counts unpinned
+      struct Config {
+        int threads, core;
+      };
+      std::vector<Config> configs;
+      const int nCpu = int(std::thread::hardware_concurrency());
+      bool want2 = false;
+      for (const std::string& ts : split(threads)) want2 |= std::atoi(ts.c_str()) == 2;
+      for (const std::string& ts : split(threads)) {
+        const int t = std::atoi(ts.c_str());
+        if (t == 1) {
+          configs.push_back({1, 0});
+          if (want2 && nCpu >= 2) configs.push_back({1, 1});
+        } else {
+          configs.push_back({t, -1});
+        }
+      }
+      // each configuration runs `repeat` times, interleaved (1 thread, 2 threads, LIGGGHTS, then
+      // again): on a shared machine the best of the runs is the one least disturbed by others
+      std::vector<double> best(configs.size(), 0.0);
       double ligBest = 0, ligCn = 0;
       const std::string ligDirBed = workdir + "/liggghts_" + name + "_" + std::to_string(count);
+      auto label = [](const Config& c) {
+        return std::to_string(c.threads) + " thread(s)" +
+               (c.core >= 0 ? " (core " + std::to_string(c.core) + ")" : std::string());
+      };
       for (int rep = 0; rep < repeat; ++rep) {
-        for (std::size_t q = 0; q < tlist.size(); ++q) {
-          const int t = std::atoi(tlist[q].c_str());
+        for (std::size_t q = 0; q < configs.size(); ++q) {
           double cn;
           dem::Timings tm;
           std::uint64_t rb;
-          const double ps = timeOurs(restart, t, steps, cn, tm, rb);
+          const double ps = timeOurs(restart, configs[q].threads, configs[q].core, steps, cn, tm, rb);
           best[q] = std::max(best[q], ps);
           const double tot = tm.integrate + tm.neighbour + tm.pairs + tm.walls;
           std::printf(
-              "[%s] run %d libdem   %d thread(s): %.4g particle-steps/s (%d steps, %.3f "
+              "[%s] run %d libdem   %s: %.4g particle-steps/s (%d steps, %.3f "
               "contacts/p, %llu rebuilds) time split: pairs %.1f%% walls %.1f%% integrate "
               "%.1f%% neighbour %.1f%%\n",
-              name.c_str(), rep + 1, t, ps, steps, cn, (unsigned long long)rb,
-              100 * tm.pairs / tot, 100 * tm.walls / tot, 100 * tm.integrate / tot,
-              100 * tm.neighbour / tot);
+              name.c_str(), rep + 1, label(configs[q]).c_str(), ps, steps, cn,
+              (unsigned long long)rb, 100 * tm.pairs / tot, 100 * tm.walls / tot,
+              100 * tm.integrate / tot, 100 * tm.neighbour / tot);
           std::fflush(stdout);
         }
         if (lig) {
@@ -267,16 +316,25 @@ int main(int argc, char** argv) {
           std::fflush(stdout);
         }
       }
-      double ours1 = 0;
-      for (std::size_t q = 0; q < tlist.size(); ++q) {
-        const int t = std::atoi(tlist[q].c_str());
-        if (t == 1) ours1 = best[q];
-        std::printf("[%s] best of %d: libdem %d thread(s) %.4g particle-steps/s, %.3g s per "
-                    "simulated s%s\n",
-                    name.c_str(), repeat, t, best[q], double(bed.size()) / 1e-5 / best[q],
-                    (t > 1 && ours1 > 0)
-                        ? (", speed-up vs 1 thread " + std::to_string(best[q] / ours1)).c_str()
-                        : "");
+      double ours1 = 0, ours1core1 = 0;
+      for (std::size_t q = 0; q < configs.size(); ++q) {
+        if (configs[q].threads == 1 && configs[q].core == 0) ours1 = best[q];
+        if (configs[q].threads == 1 && configs[q].core == 1) ours1core1 = best[q];
+      }
+      for (std::size_t q = 0; q < configs.size(); ++q) {
+        const int t = configs[q].threads;
+        std::string extra;
+        if (t > 1 && ours1 > 0) {
+          extra = ", speed-up vs 1 thread (core 0) " + std::to_string(best[q] / ours1);
+          if (t == 2 && ours1core1 > 0)
+            extra += ", vs the mean of cores 0 and 1 " +
+                     std::to_string(2 * best[q] / (ours1 + ours1core1)) +
+                     " (parallel efficiency " +
+                     std::to_string(best[q] / (ours1 + ours1core1)) + ")";
+        }
+        std::printf("[%s] best of %d: libdem %s %.4g particle-steps/s, %.3g s per simulated s%s\n",
+                    name.c_str(), repeat, label(configs[q]).c_str(), best[q],
+                    double(bed.size()) / 1e-5 / best[q], extra.c_str());
       }
       if (lig) {
         std::printf("[%s] best of %d: LIGGGHTS 1 core %.4g particle-steps/s\n", name.c_str(),
