@@ -80,6 +80,7 @@ void SystemImpl::permute(const std::vector<int>& p) {
   applyPerm(contactCount, p);
   applyPerm(xRef, p);
   if (dragPhi.size() == x.size()) applyPerm(dragPhi, p);
+  if (dragPhiFull.size() == x.size()) applyPerm(dragPhiFull, p);
   for (auto& wl : walls) applyPerm(wl.history, p);
 }
 

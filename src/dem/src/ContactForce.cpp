@@ -394,7 +394,7 @@ double SystemImpl::forces(double dtHistory, bool kick) {
 #pragma omp for schedule(static, 1)
     for (int rg = 0; rg < nr; ++rg) {
       applyDeferred(rg);
-      if (kick) kickRange(rg, false, dummy);
+      if (kick) kickRange(rg, 0, dummy);  // the closing half kick
     }
   }
   double tPairs = 0, tWalls = 0;  // mean busy time of a thread

@@ -13,6 +13,10 @@
  *   v(h) = v_inf + (v - v_inf) exp(-b h),  v_inf = u + F/beta,  i.e.  phi = (1 - exp(-b h))/b,
  * so a particle with only drag relaxes to u by the analytical exponential law and the update is
  * unconditionally stable (L-stable) for any beta dt / m; beta = 0 gives phi = h, plain Verlet.
+ * Inside one advance() the closing half kick (5) of a sub-step and the opening one (1) of the
+ * next use the same forces: they are done as one kick of dt (phi over dt; the exact composition
+ * of the two), one pass over the particles instead of two. The velocities are synchronised at
+ * the end of every advance(), where the caller reads them.
  */
 #include <omp.h>
 
@@ -43,15 +47,18 @@ void SystemImpl::prepareDrag() {
                     " must be finite and >= 0");
       hasDrag = true;
     }
-  hasExternal = false;
-  for (int i = 0; i < n && !hasExternal; ++i)
-    hasExternal = fExt[i] != Vec3::Zero() || tExt[i] != Vec3::Zero();
+  hasExternalForce = false;
+  hasExternalTorque = false;
+  for (int i = 0; i < n && !hasExternalForce; ++i) hasExternalForce = fExt[i] != Vec3::Zero();
+  for (int i = 0; i < n && !hasExternalTorque; ++i) hasExternalTorque = tExt[i] != Vec3::Zero();
   dragPhi.assign(n, h);
+  dragPhiFull.assign(n, 2 * h);
   if (!hasDrag) return;
   for (int i = 0; i < n; ++i)
     if (beta[i] > 0) {
       const double b = beta[i] * invM[i];
       dragPhi[i] = -std::expm1(-b * h) / b;
+      dragPhiFull[i] = -std::expm1(-b * 2 * h) / b;
     }
 }
 
@@ -76,17 +83,25 @@ inline double since(Clock::time_point& t0) {
 }
 }  // namespace
 
-template <bool kDrag, bool kExternal>
-static void kickT(SystemImpl& s, int i0, int i1, bool drift, double& dispIn2) {
+/// One kick of particles [i0, i1): the closing half kick (Closing), the opening half kick and
+/// the drift (Opening), or, inside an advance(), the closing half kick of the previous sub-step
+/// and the opening half kick of this one fused into one full kick and the drift (Fused; both use
+/// the same forces, so this is the same update with one pass over the particles instead of two).
+enum class Kick { Closing, Opening, Fused };
+
+template <bool kDrag, bool kExtForce, bool kExtTorque>
+static void kickT(SystemImpl& s, int i0, int i1, Kick kind, double& dispIn2) {
   const double dt = s.settings.timeStep;
-  const double h = 0.5 * dt;
+  const double h = kind == Kick::Fused ? dt : 0.5 * dt;  // length of this kick
+  const bool drift = kind != Kick::Closing;
+  const double* phiOf = kind == Kick::Fused ? s.dragPhiFull.data() : s.dragPhi.data();
   const Vec3 g = s.settings.gravity;
   for (int i = i0; i < i1; ++i) {
     const Vec3 a = s.f[i] * s.invM[i];
     if (kDrag) {
       const double b = s.beta[i] * s.invM[i];
       const Vec3 v0 = s.v[i];
-      s.v[i] += s.dragPhi[i] * (a + b * (s.uFluid[i] - s.v[i]));
+      s.v[i] += phiOf[i] * (a + b * (s.uFluid[i] - s.v[i]));
       // drag impulse = momentum change minus the impulse of every other force
       s.dragForce[i] += s.m[i] * (s.v[i] - v0) - h * s.f[i];
     } else {
@@ -98,34 +113,36 @@ static void kickT(SystemImpl& s, int i0, int i1, bool drift, double& dispIn2) {
       // only the inner list's displacement is checked per particle and step; the Verlet list's
       // follows from it (stepOnce)
       dispIn2 = std::max(dispIn2, (s.x[i] - s.xInner[i]).squaredNorm());
-      if (kExternal) {
+      if (kExtForce)
         s.f[i] = s.m[i] * g + s.fExt[i];
-        s.t[i] = s.tExt[i];
-      } else {
+      else
         s.f[i] = s.m[i] * g;
+      if (kExtTorque)
+        s.t[i] = s.tExt[i];
+      else
         s.t[i].setZero();
-      }
       s.contactCount[i] = 0;
     }
   }
 }
 
-void SystemImpl::kickRange(int range, bool drift, double& dispIn2) {
+void SystemImpl::kickRange(int range, int kind, double& dispIn2) {
   const int i0 = rowBegin[range], i1 = rowBegin[range + 1];
-  if (hasDrag) {
-    if (hasExternal)
-      kickT<true, true>(*this, i0, i1, drift, dispIn2);
-    else
-      kickT<true, false>(*this, i0, i1, drift, dispIn2);
-  } else {
-    if (hasExternal)
-      kickT<false, true>(*this, i0, i1, drift, dispIn2);
-    else
-      kickT<false, false>(*this, i0, i1, drift, dispIn2);
+  const Kick k = Kick(kind);
+  const int variant = (hasDrag ? 4 : 0) + (hasExternalForce ? 2 : 0) + (hasExternalTorque ? 1 : 0);
+  switch (variant) {
+    case 0: kickT<false, false, false>(*this, i0, i1, k, dispIn2); break;
+    case 1: kickT<false, false, true>(*this, i0, i1, k, dispIn2); break;
+    case 2: kickT<false, true, false>(*this, i0, i1, k, dispIn2); break;
+    case 3: kickT<false, true, true>(*this, i0, i1, k, dispIn2); break;
+    case 4: kickT<true, false, false>(*this, i0, i1, k, dispIn2); break;
+    case 5: kickT<true, false, true>(*this, i0, i1, k, dispIn2); break;
+    case 6: kickT<true, true, false>(*this, i0, i1, k, dispIn2); break;
+    default: kickT<true, true, true>(*this, i0, i1, k, dispIn2); break;
   }
 }
 
-void SystemImpl::stepOnce() {
+void SystemImpl::stepOnce(bool firstOfAdvance, bool lastOfAdvance) {
   const double dt = settings.timeStep;
   if (!listValid) rebuildNeighbours();
   if (!innerValid) rebuildInner();
@@ -139,7 +156,8 @@ void SystemImpl::stepOnce() {
   double dispIn2 = 0;
   const int nr = int(rowBegin.size()) - 1;
 #pragma omp parallel for schedule(static, 1) num_threads(nThreads) reduction(max : dispIn2)
-  for (int rg = 0; rg < nr; ++rg) kickRange(rg, true, dispIn2);
+  for (int rg = 0; rg < nr; ++rg)
+    kickRange(rg, int(firstOfAdvance ? Kick::Opening : Kick::Fused), dispIn2);
   lastDispInner2 = dispIn2;
   timings.integrate += since(t0);
   // Verlet list: |x - xRef| <= |xInner - xRef| + |x - xInner| (innerRefDisp is the exact max of
@@ -152,7 +170,9 @@ void SystemImpl::stepOnce() {
   }
   if (!innerValid || lastDispInner2 > 0.25 * innerSkin * innerSkin) rebuildInner();
   timings.neighbour += since(t0);
-  const double inForces = forces(dt, true);  // contact forces and the closing half kick
+  // contact forces, and the closing half kick at the end of the advance (otherwise it is fused
+  // with the opening kick of the next sub-step)
+  const double inForces = forces(dt, lastOfAdvance);
   timings.integrate += since(t0) - inForces;
   ++stats.steps;
   stats.time += dt;
@@ -170,7 +190,7 @@ void SystemImpl::advance(double dtOuter) {
   if (!setUpChecked) checkSetUp();
   prepareDrag();
   if (hasDrag) std::fill(dragForce.begin(), dragForce.end(), Vec3::Zero());
-  for (long long k = 0; k < nSteps; ++k) stepOnce();
+  for (long long k = 0; k < nSteps; ++k) stepOnce(k == 0, k == nSteps - 1);
   if (hasDrag) {
     const double inv = 1.0 / (double(nSteps) * dt);
     for (auto& d : dragForce) d *= inv;

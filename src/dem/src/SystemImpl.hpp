@@ -104,8 +104,10 @@ class SystemImpl {
   std::vector<int> contactCount;
   std::vector<Vec3> xRef;       ///< positions at the last neighbour-list build
   std::vector<double> dragPhi;  ///< (1 - exp(-b h))/b per particle for this advance (scratch)
+  std::vector<double> dragPhiFull;  ///< the same for a full step dt (fused kicks)
   bool hasDrag = false;
-  bool hasExternal = false;  ///< some fExt or tExt is non-zero (set by prepareDrag each advance)
+  bool hasExternalForce = false;   ///< some fExt is non-zero (set by prepareDrag each advance)
+  bool hasExternalTorque = false;  ///< some tExt is non-zero
   double lastDisp2 = 0;  ///< largest squared displacement since the last build (last drift)
   std::int64_t nextId = 0;
 
@@ -209,8 +211,11 @@ class SystemImpl {
   // Integrator.cpp
   void prepareDrag();
   void resetForces();
-  void kickRange(int range, bool drift, double& dispInner2);
-  void stepOnce();
+  /// kind: 0 closing half kick, 1 opening half kick + drift, 2 fused full kick + drift
+  void kickRange(int range, int kind, double& dispInner2);
+  /// One sub-step; inside an advance() the closing half kick of a sub-step is fused with the
+  /// opening half kick of the next, so the velocities are synchronised only at its end.
+  void stepOnce(bool firstOfAdvance = true, bool lastOfAdvance = true);
   void advance(double dtOuter);
   double maxDisplacement2() const;
 };

@@ -54,8 +54,12 @@ bool identical(const dem::System& a, const dem::System& b) {
 
 TEST(Restart, BitIdenticalContinuation) {
   const int N = 3000;
+  // the continuous run makes the same advance() calls as the restarted one (inside an advance
+  // the closing half kick of a sub-step is fused with the opening one of the next, so how the
+  // steps are grouped into advance() calls changes the round-off)
   dem::System a = smallBed(envThreads(2));
-  a.advance(2 * N * 1e-5);
+  a.advance(N * 1e-5);
+  a.advance(N * 1e-5);
   dem::System b = smallBed(envThreads(2));
   b.advance(N * 1e-5);
   const std::string path = ::testing::TempDir() + "dem_restart_test.bin";
