@@ -223,20 +223,36 @@ void SystemImpl::rebuildInner() {
 }
 
 void SystemImpl::partitionRows() {
-  // ranges balanced on the work per row: its Verlet entries, its integration and its wall
-  // near-list entries (a wall contact costs about three pair entries: its data are scattered)
+  // ranges balanced on the work per row: its contact candidates (the entries within the inner
+  // skin at the positions of the last build, xRef: the bottom of a bed has more of them per
+  // Verlet entry than its top), its integration and its wall near-list entries (a wall contact
+  // costs about three pair entries: its data are scattered). It depends only on the state of the
+  // last build (xRef, the lists), so a restarted run partitions the same way.
   const int nr = nThreads > 1 ? kRangesPerThread * nThreads : 1;
   deferred.resize(nr);
   pairScratch.resize(nr);
   const int n = int(size());
+  rowBegin.assign(nr + 1, n);
+  rowBegin[0] = 0;
+  if (nr == 1) return;
+  double rmax = 0;
+  for (double ri : r) rmax = std::max(rmax, ri);
+  const double cut0 = std::min(settings.innerSkinFraction, settings.skinFraction) * 2 * rmax;
   std::vector<double>& wsum = nbrScratch.weight;
   wsum.assign(n + 1, 0.0);
   for (const auto& wl : walls)
     for (int i : wl.near) wsum[i + 1] += 3.0;
-  for (int i = 0; i < n; ++i)
-    wsum[i + 1] += wsum[i] + double(nbrStart[i + 1] - nbrStart[i]) + 2.0;
-  rowBegin.assign(nr + 1, n);
-  rowBegin[0] = 0;
+#pragma omp parallel for schedule(static) num_threads(nThreads)
+  for (int i = 0; i < n; ++i) {
+    int c = 0;
+    for (int k = nbrStart[i]; k < nbrStart[i + 1]; ++k) {
+      const int j = nbrJ[k];
+      const double cut = r[i] + r[j] + cut0;
+      c += (xRef[j] - xRef[i]).squaredNorm() < cut * cut;
+    }
+    wsum[i + 1] += double(c) + 1.5;
+  }
+  for (int i = 0; i < n; ++i) wsum[i + 1] += wsum[i];
   int row = 0;
   for (int rg = 1; rg < nr; ++rg) {
     const double target = wsum[n] * rg / nr;
