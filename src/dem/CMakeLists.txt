@@ -31,9 +31,12 @@ add_library(dem SHARED
   src/PackInput.cpp)
 target_include_directories(dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# -fno-trapping-math: FP traps are never enabled; without it GCC will not if-convert (and so
-# not vectorise for AVX2) the masked divisions of the contact law. It changes no value.
-target_compile_options(dem PRIVATE ${LSFB_ARCH_FLAGS} -Wall -Wextra -fno-math-errno -fno-trapping-math)
+target_compile_options(dem PRIVATE ${LSFB_ARCH_FLAGS} -Wall -Wextra -fno-math-errno)
+# The contact law only: -fno-trapping-math lets GCC if-convert (and so vectorise for AVX2, not
+# only AVX-512 with its masks) the law's selects. It changes no value. The law is written so
+# that no lane raises an FP exception (callers such as OpenFOAM trap them); the test
+# FloatingPoint.NoExceptionsUnderTraps checks it.
+set_source_files_properties(src/ContactForce.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 # OpenMP is private: libdem.so carries libgomp, the public headers never need -fopenmp.
 target_link_libraries(dem PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
 set_target_properties(dem PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${LSFB_LIBBIN})

@@ -2,6 +2,7 @@
  * @file test_io.cpp
  * @brief Exact restart, deterministic threads, VTK .vtp read back by python3-vtk9, .pvd series.
  */
+#include <fenv.h>
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -71,6 +72,33 @@ TEST(Restart, BitIdenticalContinuation) {
   EXPECT_EQ(a.stats().steps, c.stats().steps);
   EXPECT_TRUE(identical(a, c)) << "restarted run differs from the continuous one";
   std::remove(path.c_str());
+}
+
+TEST(FloatingPoint, NoExceptionsUnderTraps) {
+  // OpenFOAM traps division by zero, invalid operations and overflow (FOAM_SIGFPE). The vector
+  // contact law computes every lane, touching or not: none may raise an exception. The traps are
+  // enabled before the System (and its OpenMP threads) exist, as in lsfbDemFoam; a trap kills
+  // the test with SIGFPE.
+  feenableexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW);
+  for (int threads : {1, 2}) {
+    dem::System a = smallBed(threads, 800);
+    a.advance(0.03);  // falling, impacts, a settling bed: candidates that touch and that do not
+    EXPECT_GT(a.stats().contacts, 100u);
+    // and two sizes (the per-pair path of the law)
+    dem::Settings st;
+    st.threads = threads;
+    dem::System b(st);
+    const int pm = b.addMaterial(alumina());
+    b.addCylinderWall(0, 0, 0.012, 0, 0.2, pm);
+    b.addPlaneWall(Vec3::Zero(), Vec3::UnitZ(), pm, 0, "floor");
+    dem::insertParticles(b, dem::CylinderRegion{0, 0, 0.012, 0, 0.06}, 300, 0.5 * 3.09e-3, pm,
+                         7, Vec3(0, 0, -0.3));
+    dem::insertParticles(b, dem::CylinderRegion{0, 0, 0.012, 0.06, 0.1}, 300, 0.5 * 2.0e-3, pm,
+                         8, Vec3(0, 0, -0.3));
+    b.advance(0.08);
+    EXPECT_GT(b.stats().contacts, 100u);
+  }
+  fedisableexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW);
 }
 
 TEST(Threads, DeterministicForAThreadCount) {
