@@ -197,16 +197,19 @@ inline int scatterBlock(int nc, int e0, const BlockOut& out, const int* __restri
   int nci = 0, touching = 0;
   double maxOv = maxOvInOut;
   double* __restrict h = H + 3 * e0;
+  auto closeRow = [&]() {  // the row sums of particle iCur
+    F[3 * iCur] += fi0;
+    F[3 * iCur + 1] += fi1;
+    F[3 * iCur + 2] += fi2;
+    T[3 * iCur] += ti0;
+    T[3 * iCur + 1] += ti1;
+    T[3 * iCur + 2] += ti2;
+    cc[iCur] += nci;
+  };
   for (int c = 0; c < nc; ++c) {
     const int i = ci[c], j = cj[c];
     if (i != iCur) {
-      F[3 * iCur] += fi0;
-      F[3 * iCur + 1] += fi1;
-      F[3 * iCur + 2] += fi2;
-      T[3 * iCur] += ti0;
-      T[3 * iCur + 1] += ti1;
-      T[3 * iCur + 2] += ti2;
-      cc[iCur] += nci;
+      closeRow();
       fi0 = fi1 = fi2 = ti0 = ti1 = ti2 = 0;
       nci = 0;
       iCur = i;
@@ -237,13 +240,7 @@ inline int scatterBlock(int nc, int e0, const BlockOut& out, const int* __restri
     }
     maxOv = std::max(maxOv, out.ov[c]);
   }
-  F[3 * iCur] += fi0;
-  F[3 * iCur + 1] += fi1;
-  F[3 * iCur + 2] += fi2;
-  T[3 * iCur] += ti0;
-  T[3 * iCur + 1] += ti1;
-  T[3 * iCur + 2] += ti2;
-  cc[iCur] += nci;
+  closeRow();
   maxOvInOut = maxOv;
   return touching;
 }
