@@ -288,11 +288,6 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
     const int nc = std::min(kBlock, eEnd - e0);
     const int* ci = I + e0;
     const int* cj = J + e0;
-    // the scatter of this block adds to F_j, T_j: fetch them while the law runs
-    for (int c = 0; c < nc; ++c) {
-      __builtin_prefetch(F + 3 * cj[c], 1);
-      __builtin_prefetch(T + 3 * cj[c], 1);
-    }
     if (!kUniform)
       for (int c = 0; c < nc; ++c) {
         const int i = ci[c], j = cj[c];
@@ -397,7 +392,7 @@ double SystemImpl::forces(double dtHistory, bool kick) {
 #pragma omp for schedule(static, 1)
     for (int rg = 0; rg < nr; ++rg) {
       applyDeferred(rg);
-      if (kick) kickRange(rg, 0, dummy);  // the closing half kick
+      if (kick) kickRange(rg, Kick::Closing, dummy);
     }
   }
   double tPairs = 0, tWalls = 0;  // mean busy time of a thread

@@ -22,6 +22,23 @@
 
 namespace dem {
 
+void SystemImpl::classifyParticles() {
+  const std::size_t n = size();
+  mono = n > 0;
+  monoRadius = n > 0 ? r[0] : 0;
+  monoMass = n > 0 ? m[0] : 0;
+  for (std::size_t i = 0; i < n && mono; ++i) mono = r[i] == monoRadius && m[i] == monoMass;
+  monoMaterial = n > 0 ? mat[0] : -1;
+  for (std::size_t i = 0; i < n && monoMaterial >= 0; ++i)
+    if (mat[i] != monoMaterial) monoMaterial = -1;
+}
+
+double SystemImpl::maxRadius() const {
+  double rmax = 0;
+  for (double ri : r) rmax = std::max(rmax, ri);
+  return rmax;
+}
+
 void SystemImpl::syncInnerHistory() {
   if (!innerHistoryLive) return;
   const int ne = int(innerK.size());
@@ -33,8 +50,7 @@ void SystemImpl::rebuildNeighbours() {
   syncInnerHistory();  // the histories of the contact loop go back to the Verlet list
   innerHistoryLive = false;
   const int n = int(size());
-  double rmax = 0;
-  for (double ri : r) rmax = std::max(rmax, ri);
+  const double rmax = maxRadius();
   skin = settings.skinFraction * 2 * rmax;
   const double cellSize = std::max(2 * rmax + skin, 1e-300);
 
@@ -115,11 +131,7 @@ void SystemImpl::rebuildNeighbours() {
   }
   nbrStart.resize(n + 1);
   nbrStart[0] = 0;
-  maxRow = 0;
-  for (int i = 0; i < n; ++i) {
-    nbrStart[i + 1] = nbrStart[i] + count[i + 1];
-    maxRow = std::max(maxRow, count[i + 1]);
-  }
+  for (int i = 0; i < n; ++i) nbrStart[i + 1] = nbrStart[i] + count[i + 1];
   nbrJ.resize(nbrStart[n]);
   nbrHist.resize(nbrStart[n]);
 #pragma omp parallel num_threads(nt)
@@ -147,13 +159,7 @@ void SystemImpl::rebuildNeighbours() {
   xRef.resize(n);
 #pragma omp parallel for schedule(static) num_threads(nThreads)
   for (int i = 0; i < n; ++i) xRef[i] = x[i];
-  mono = n > 0;
-  monoRadius = n > 0 ? r[0] : 0;
-  monoMass = n > 0 ? m[0] : 0;
-  for (int i = 0; i < n && mono; ++i) mono = r[i] == monoRadius && m[i] == monoMass;
-  monoMaterial = n > 0 ? mat[0] : -1;
-  for (int i = 0; i < n && monoMaterial >= 0; ++i)
-    if (mat[i] != monoMaterial) monoMaterial = -1;
+  classifyParticles();
   buildWallNearLists();
   partitionRows();
   listValid = true;
@@ -164,9 +170,7 @@ void SystemImpl::rebuildNeighbours() {
 void SystemImpl::rebuildInner() {
   syncInnerHistory();
   const int n = int(size());
-  double rmax = 0;
-  for (double ri : r) rmax = std::max(rmax, ri);
-  innerSkin = std::min(settings.innerSkinFraction, settings.skinFraction) * 2 * rmax;
+  innerSkin = innerSkinLength();
   // pass 1: which Verlet entries are within R_i + R_j + innerSkin (one byte each), row counts
   std::vector<std::uint8_t>& keep = nbrScratch.keep;
   keep.resize(nbrStart[n]);
@@ -228,16 +232,14 @@ void SystemImpl::partitionRows() {
   // Verlet entry than its top), its integration and its wall near-list entries (a wall contact
   // costs about three pair entries: its data are scattered). It depends only on the state of the
   // last build (xRef, the lists), so a restarted run partitions the same way.
-  const int nr = nThreads > 1 ? kRangesPerThread * nThreads : 1;
+  const int nr = nThreads;
   deferred.resize(nr);
   pairScratch.resize(nr);
   const int n = int(size());
   rowBegin.assign(nr + 1, n);
   rowBegin[0] = 0;
   if (nr == 1) return;
-  double rmax = 0;
-  for (double ri : r) rmax = std::max(rmax, ri);
-  const double cut0 = std::min(settings.innerSkinFraction, settings.skinFraction) * 2 * rmax;
+  const double cut0 = innerSkinLength();
   std::vector<double>& wsum = nbrScratch.weight;
   wsum.assign(n + 1, 0.0);
   for (const auto& wl : walls)
@@ -268,9 +270,7 @@ void SystemImpl::buildWallNearLists() {
     wl.nearTriStart.clear();
     wl.nearTri.clear();
     if (wl.type == WallType::Stl) {
-      double rmax = 0;
-      for (double ri : r) rmax = std::max(rmax, ri);
-      if (wl.mesh.bin <= 0) wl.mesh.buildBins(2 * rmax + skin);
+      if (wl.mesh.bin <= 0) wl.mesh.buildBins(2 * maxRadius() + skin);
       wl.nearTriStart.push_back(0);
     }
     if (wl.type != WallType::Stl) {

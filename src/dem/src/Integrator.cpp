@@ -83,11 +83,7 @@ inline double since(Clock::time_point& t0) {
 }
 }  // namespace
 
-/// One kick of particles [i0, i1): the closing half kick (Closing), the opening half kick and
-/// the drift (Opening), or, inside an advance(), the closing half kick of the previous sub-step
-/// and the opening half kick of this one fused into one full kick and the drift (Fused; both use
-/// the same forces, so this is the same update with one pass over the particles instead of two).
-enum class Kick { Closing, Opening, Fused };
+using Kick = SystemImpl::Kick;
 
 template <bool kDrag, bool kExtForce, bool kExtTorque>
 static void kickT(SystemImpl& s, int i0, int i1, Kick kind, double& dispIn2) {
@@ -126,9 +122,8 @@ static void kickT(SystemImpl& s, int i0, int i1, Kick kind, double& dispIn2) {
   }
 }
 
-void SystemImpl::kickRange(int range, int kind, double& dispIn2) {
+void SystemImpl::kickRange(int range, Kick k, double& dispIn2) {
   const int i0 = rowBegin[range], i1 = rowBegin[range + 1];
-  const Kick k = Kick(kind);
   const int variant = (hasDrag ? 4 : 0) + (hasExternalForce ? 2 : 0) + (hasExternalTorque ? 1 : 0);
   switch (variant) {
     case 0: kickT<false, false, false>(*this, i0, i1, k, dispIn2); break;
@@ -157,18 +152,16 @@ void SystemImpl::stepOnce(bool firstOfAdvance, bool lastOfAdvance) {
   const int nr = int(rowBegin.size()) - 1;
 #pragma omp parallel for schedule(static, 1) num_threads(nThreads) reduction(max : dispIn2)
   for (int rg = 0; rg < nr; ++rg)
-    kickRange(rg, int(firstOfAdvance ? Kick::Opening : Kick::Fused), dispIn2);
-  lastDispInner2 = dispIn2;
+    kickRange(rg, firstOfAdvance ? Kick::Opening : Kick::Fused, dispIn2);
   timings.integrate += since(t0);
   // Verlet list: |x - xRef| <= |xInner - xRef| + |x - xInner| (innerRefDisp is the exact max of
   // the first term, from the last inner build); only when this bound reaches skin/2 is the
   // exact displacement computed, so the list is rebuilt exactly when some particle has moved
   // more than skin/2, as if it were checked every step
   if (innerRefDisp + std::sqrt(dispIn2) >= 0.5 * skin * (1 - 1e-9)) {
-    lastDisp2 = maxDisplacement2();
-    if (lastDisp2 > 0.25 * skin * skin) rebuildNeighbours();
+    if (maxDisplacement2() > 0.25 * skin * skin) rebuildNeighbours();
   }
-  if (!innerValid || lastDispInner2 > 0.25 * innerSkin * innerSkin) rebuildInner();
+  if (!innerValid || dispIn2 > 0.25 * innerSkin * innerSkin) rebuildInner();
   timings.neighbour += since(t0);
   // contact forces, and the closing half kick at the end of the advance (otherwise it is fused
   // with the opening kick of the next sub-step)

@@ -206,18 +206,7 @@ System System::readRestart(const std::string& path) {
   s.updatePairTable();
   if (s.nbrStart.size() != s.x.size() + 1) s.listValid = false;
   if (s.listValid) s.partitionRows();
-  const std::size_t n = s.x.size();
-  s.maxRow = 0;
-  for (std::size_t i = 0; i + 1 < s.nbrStart.size(); ++i)
-    s.maxRow = std::max(s.maxRow, s.nbrStart[i + 1] - s.nbrStart[i]);
-  s.mono = n > 0;
-  s.monoRadius = n ? s.r[0] : 0;
-  s.monoMass = n ? s.m[0] : 0;
-  for (std::size_t i = 0; i < n && s.mono; ++i)
-    s.mono = s.r[i] == s.monoRadius && s.m[i] == s.monoMass;
-  s.monoMaterial = n ? s.mat[0] : -1;
-  for (std::size_t i = 0; i < n && s.monoMaterial >= 0; ++i)
-    if (s.mat[i] != s.monoMaterial) s.monoMaterial = -1;
+  s.classifyParticles();
   return sys;
 }
 

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -108,7 +109,6 @@ class SystemImpl {
   bool hasDrag = false;
   bool hasExternalForce = false;   ///< some fExt is non-zero (set by prepareDrag each advance)
   bool hasExternalTorque = false;  ///< some tExt is non-zero
-  double lastDisp2 = 0;  ///< largest squared displacement since the last build (last drift)
   std::int64_t nextId = 0;
 
   // ---- neighbour list (half list, j > i, CSR by i) and tangential histories ---------------
@@ -117,7 +117,6 @@ class SystemImpl {
   std::vector<Vec3> nbrHist;  ///< tangential overlap of i relative to j (eq. 4, 5)
   /// row range r is [rowBegin[r], rowBegin[r+1]), handled by thread r % nThreads
   std::vector<int> rowBegin;
-  static constexpr int kRangesPerThread = 1;
   /// inner list: the entries k of the Verlet list whose pair is within R_i + R_j + innerSkin
   std::vector<int> innerStart, innerK;
   std::vector<int> innerJ;     ///< partner of each inner entry (= nbrJ[innerK[e]])
@@ -129,7 +128,6 @@ class SystemImpl {
   std::vector<Vec3> xInner;  ///< positions at the last inner build
   bool innerValid = false;
   double innerSkin = 0;
-  double lastDispInner2 = 0;
   double innerRefDisp = 0;  ///< max |xInner - xRef| at the last inner build
   bool listValid = false;
   double skin = 0;
@@ -149,7 +147,6 @@ class SystemImpl {
   struct PairScratch {
     std::shared_ptr<void> in, out;
   };
-  int maxRow = 0;  ///< longest neighbour row
   /// Buffers of the list builds, kept between builds: fresh allocations of this size are pages
   /// the kernel must fault in each time (tens of ms per build in a VM). Scratch, not state.
   struct NeighbourScratch {
@@ -172,6 +169,12 @@ class SystemImpl {
     return pairTable[static_cast<std::size_t>(a) * materials.size() + b];
   }
   double rayleighTime() const;
+  /// Largest particle radius (the lists' cell size and skins are fractions of its diameter).
+  double maxRadius() const;
+  /// Skin of the inner list, m (Settings::innerSkinFraction, at most the Verlet skin).
+  double innerSkinLength() const {
+    return std::min(settings.innerSkinFraction, settings.skinFraction) * 2 * maxRadius();
+  }
   double maxSafeTimeStep() const { return settings.rayleighFraction * rayleighTime(); }
   void checkTimeStep(double dt) const;
   void checkSetUp() const;
@@ -190,6 +193,8 @@ class SystemImpl {
 
   // FineSearch.cpp
   void rebuildNeighbours();
+  /// mono / monoRadius / monoMass / monoMaterial from the particles (the law's fast paths)
+  void classifyParticles();
   void rebuildInner();
   void syncInnerHistory();
   void buildWallNearLists();
@@ -211,8 +216,11 @@ class SystemImpl {
   // Integrator.cpp
   void prepareDrag();
   void resetForces();
-  /// kind: 0 closing half kick, 1 opening half kick + drift, 2 fused full kick + drift
-  void kickRange(int range, int kind, double& dispInner2);
+  /// One kick of the particles of a row range (Integrator.cpp): the closing half kick, the
+  /// opening half kick and the drift, or inside an advance() the closing half kick of the
+  /// previous sub-step fused with the opening one of this sub-step (same forces: one pass).
+  enum class Kick { Closing, Opening, Fused };
+  void kickRange(int range, Kick kind, double& dispInner2);
   /// One sub-step; inside an advance() the closing half kick of a sub-step is fused with the
   /// opening half kick of the next, so the velocities are synchronised only at its end.
   void stepOnce(bool firstOfAdvance = true, bool lastOfAdvance = true);
