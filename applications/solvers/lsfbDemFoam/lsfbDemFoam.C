@@ -97,6 +97,7 @@ int main(int argc, char *argv[])
     const bool modelA = (coupling.model() == lsfb::vansModel::A);
 
     coupling.report(Info);
+    #include "reportFlowRates.H"
     Info<< "Coupling interval dt_CFD = " << runTime.deltaTValue() << " s = "
         << label(std::round(runTime.deltaTValue()/coupling.cloud().timeStep()))
         << " DEM steps" << nl
