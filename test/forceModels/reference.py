@@ -9,7 +9,8 @@ pi = math.pi
 d, rho, mu = 3.09e-3, 996.78, 8.352e-4
 EPS = [0.36, 0.45, 0.55, 0.65, 0.75, 0.79, 0.81, 0.9, 0.97, 1.0]
 RE = [0.05, 0.5, 2.0, 10.0, 45.0, 150.0, 470.0, 999.0, 1000.0, 2500.0]
-LAWS = ["DiFelice", "Rong", "Beetstra", "Gidaspow", "DallaValle", "SchillerNaumann"]
+LAWS = ["DiFelice", "Rong", "Beetstra", "Gidaspow:textbook", "Gidaspow:paper", "DallaValle",
+        "SchillerNaumann"]
 
 def slip(eps, Re):              # |u - v| from Re = eps rho |u - v| d / mu
     return Re*mu/(eps*rho*d)
@@ -35,8 +36,18 @@ def beta(law, eps, Re):
         F0 = 10*phi/eps**2 + eps**2*(1 + 1.5*math.sqrt(phi))
         F1 = 0.413*Re/(24*eps**2)*(1/eps + 3*eps*phi + 8.4*Re**-0.343) \
             / (1 + 10**(3*phi)*Re**(-(1 + 4*phi)/2))
-        return 3*pi*mu*d*(F0 + F1)
-    if law == "Gidaspow":       # eqs. 21-23, Gidaspow (1994): B per volume, beta = B Vp/phi
+        # Beetstra et al. define F = F_d / (3 pi mu d U_s) with U_s = eps |u - v|,
+        # the superficial slip: the force per particle is 3 pi mu d U_s F
+        Us = eps*ur
+        return 3*pi*mu*d*Us*(F0 + F1)/ur
+    if law == "Gidaspow:paper": # the paper code's form, written per particle as its authors'
+        nuVpd2 = mu*Vp/d**2      # code does (Lethe, 2022-23): (mu Vp/d^2) x ...
+        if eps < 0.8:
+            return nuVpd2*(150*phi/eps**2 + 1.75*Re/eps**2)
+        if Re < 1000:
+            return 18*nuVpd2*eps**-3.65*(1 + 0.15*Re**0.687)
+        return 0.75*0.44*rho*ur*Vp/d*eps**-2.65     # C_D = 0.44 above Re = 1000
+    if law == "Gidaspow:textbook":  # eqs. 21-23, Gidaspow (1994): B per volume, beta = B Vp/phi
         if eps < 0.8:
             B = 150*phi**2*mu/(eps*d*d) + 1.75*phi*rho*ur/d
         else:

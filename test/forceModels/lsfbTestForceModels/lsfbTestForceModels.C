@@ -51,8 +51,14 @@ int main()
             is >> eps >> Re >> d >> rho >> mu;
             if (!drags.found(law))
             {
+                // law[:form], e.g. Gidaspow:paper
                 dictionary dict;
-                dict.add("model", word(law));
+                const std::string::size_type colon = law.find(':');
+                dict.add("model", word(law.substr(0, colon)));
+                if (colon != std::string::npos)
+                {
+                    dict.add("form", word(law.substr(colon + 1)));
+                }
                 drags.insert(law, lsfb::dragModel::New(dict));
             }
             const double magUr = Re*mu/(eps*rho*d);

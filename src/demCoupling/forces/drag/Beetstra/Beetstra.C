@@ -46,13 +46,15 @@ Foam::scalar Foam::lsfb::dragModels::Beetstra::beta
        *(1/eps + 3*eps*phi + 8.4*Foam::pow(R, -0.343))
        /(1 + Foam::pow(10.0, 3*phi)*Foam::pow(R, -0.5*(1 + 4*phi)));
 
-    return 3*constant::mathematical::pi*mu*d*(F0 + F1);
+    // Beetstra et al. (2007) normalise the drag by the Stokes drag of the
+    // superficial slip: F = f_d/(3 pi mu d eps |u - v|), so beta = 3 pi mu d eps F
+    return 3*constant::mathematical::pi*mu*d*eps*(F0 + F1);
 }
 
 
 void Foam::lsfb::dragModels::Beetstra::writeCoeffs(Ostream& os) const
 {
-    os  << "beta = 3 pi mu d F, F = 10 phi/eps^2 + eps^2 (1 + 1.5 sqrt(phi))"
+    os  << "beta = 3 pi mu d eps F, F = 10 phi/eps^2 + eps^2 (1 + 1.5 sqrt(phi))"
         << " + 0.413 Re/(24 eps^2) (1/eps + 3 eps phi + 8.4 Re^-0.343)"
         << "/(1 + 10^(3 phi) Re^(-(1+4 phi)/2)), phi = 1 - eps (eqs. 29-30)";
 }

@@ -11,17 +11,29 @@ Description
         eps <  0.8: B = 150 phi^2 mu/(eps d^2) + 1.75 phi rho |u - v|/d
         eps >= 0.8: B = 3/4 C_D eps phi rho |u - v| eps^-2.65/d
 
-    phi = 1 - eps, C_D Schiller-Naumann (eq. 22), and per particle
-    beta = B V_p/phi.  This is Gidaspow's published form; it makes a packed
-    bed under VANS model A reproduce Ergun's pressure drop exactly.  The
-    paper's eq. 21 prints the Ergun branch divided by eps and the Wen-Yu
-    branch without eps^-1.65, i.e. in another normalisation.
+    phi = 1 - eps, C_D Schiller-Naumann (eq. 22).  Two forms, selected by
+    the required entry 'form':
+
+      textbook  beta = B V_p/phi, Gidaspow's published form: a packed bed
+                under VANS model A gives Ergun's pressure drop exactly.
+      paper     beta = B V_p/(phi eps): the form behind the paper's Gidaspow
+                results.  Its Ergun branch is eq. 21 as printed (divided by
+                eps); its Wen-Yu branch carries eps^-3.65 (eq. 21 prints
+                that branch without eps^-1.65, which would make the law
+                jump by eps^2.65 = 0.55 at eps = 0.8 and fit none of the
+                paper's numbers).  Evidence: the paper's section 5.4 reports
+                mean C_D^Gidaspow/C_D^Rong of 1.7 (alumina) and 1.9
+                (alginate) over its (Re_p/eps, eps) maps; over eps 0.4-1 at
+                the beds' Re_p this form gives 1.95 and 1.74, the textbook
+                form 1.25 and 1.11.  The 1/eps also is how the paper's code
+                (Lethe's VANS Gidaspow assembler, 2022-23) evaluates it.
 
     Sub-dictionary (couplingProperties/forces):
 
         drag
         {
             model   Gidaspow;
+            form    textbook;       // textbook | paper
         }
 
 SourceFiles
@@ -45,6 +57,16 @@ class Gidaspow
 :
     public dragModel
 {
+public:
+
+    //- The two normalisations (see above)
+    enum class form { textbook, paper };
+
+private:
+
+    //- Selected form
+    form form_;
+
 public:
 
     //- Runtime type information
