@@ -685,6 +685,20 @@ Foam::lsfb::demCloud::demCloud(const fvMesh& mesh, const vector& g)
             << exit(FatalIOError);
     }
 
+    // Frozen particles are held at rest where they are (a packed bed just
+    // settled still carries small velocities, which the drag would see)
+    if (frozen_)
+    {
+        for (dem::Vec3& v : system_->mutableVelocities())
+        {
+            v.setZero();
+        }
+        for (dem::Vec3& w : system_->mutableAngularVelocities())
+        {
+            w.setZero();
+        }
+    }
+
     nParticles0_ = size();
     updateDiameters();
 
