@@ -1,5 +1,6 @@
 """Small readers for OpenFOAM ASCII files, for lsfbDemFoam's scripts and tests
 (no paraFoam, no PyFoam: /usr/bin/python3 with numpy only)."""
+import os
 import re
 
 import numpy as np
@@ -62,3 +63,58 @@ def read_boundary(path):
         d = dict(re.findall(r"(\w+)\s+([^;]+);", m.group(2)))
         out[m.group(1)] = (d.get("type"), int(d["nFaces"]), int(d["startFace"]))
     return out
+
+
+def time_dirs(case):
+    """[(t, name)] of the time folders of a case, sorted by t."""
+    out = []
+    for d in os.listdir(case):
+        try:
+            t = float(d)
+        except ValueError:
+            continue
+        if os.path.isdir(os.path.join(case, d)):
+            out.append((t, d))
+    return sorted(out)
+
+
+def read_pvd(path):
+    """[(t, file)] of a ParaView collection (.pvd)."""
+    import xml.etree.ElementTree as ET
+    root = ET.parse(path).getroot()
+    base = os.path.dirname(path)
+    return [(float(e.get("timestep")), os.path.join(base, e.get("file")))
+            for e in root.iter("DataSet")]
+
+
+def read_vtp(path, arrays=("diameter",)):
+    """Points and the named point arrays of a .vtp (python3-vtk9)."""
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    r = vtk.vtkXMLPolyDataReader()
+    r.SetFileName(path)
+    r.Update()
+    out = r.GetOutput()
+    if out.GetNumberOfPoints() == 0:
+        return np.zeros((0, 3)), [np.zeros(0) for _ in arrays]
+    x = vtk_to_numpy(out.GetPoints().GetData())
+    pd = out.GetPointData()
+    vals = []
+    for name in arrays:
+        arr = pd.GetArray(name)
+        if arr is None:
+            raise ValueError(f"{path}: no '{name}' point array")
+        vals.append(vtk_to_numpy(arr))
+    return x, vals
+
+
+def cell_geometry(case, time_name):
+    """Cell centres and volumes (written once by postProcess into time_name)."""
+    import subprocess
+    cfile = os.path.join(case, time_name, "C")
+    vfile = os.path.join(case, time_name, "V")
+    for f, func in ((cfile, "writeCellCentres"), (vfile, "writeCellVolumes")):
+        if not os.path.isfile(f):
+            subprocess.run(["postProcess", "-case", case, "-func", func, "-time", time_name],
+                           check=True, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    return read_internal_field(cfile), read_internal_field(vfile)

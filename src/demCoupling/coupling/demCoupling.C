@@ -9,6 +9,8 @@
 #include "calculatedFvPatchFields.H"
 #include "zeroGradientFvPatchFields.H"
 #include "mathematicalConstants.H"
+#include "interpolationCellPoint.H"
+#include "cellPointWeight.H"
 
 #include <chrono>
 
@@ -238,6 +240,7 @@ Foam::lsfb::demCoupling::demCoupling
     smoothing_(),
     bounded_(false),
     smoothSources_(true),
+    interpolateToParticle_(false),
     epsMin_(0),
     epsMax_(1),
     forces_(),
@@ -373,6 +376,26 @@ Foam::lsfb::demCoupling::demCoupling
         }
     }
 
+    // Fluid quantities at the particle
+    {
+        const word m(dict_.getOrDefault<word>("interpolation", "cell"));
+        if (m == "cell")
+        {
+            interpolateToParticle_ = false;
+        }
+        else if (m == "cellPoint")
+        {
+            interpolateToParticle_ = true;
+        }
+        else
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Unknown interpolation " << m << nl
+                << "Valid interpolation entries are: (cell cellPoint)"
+                << exit(FatalIOError);
+        }
+    }
+
     readForces(dict_.subDict("forces"));
 
     const label n = cloud_.size();
@@ -457,11 +480,27 @@ void Foam::lsfb::demCoupling::evolve
     SuAll_.setSize(n);
     SpAll_.setSize(n);
     UfAtForce_.setSize(n);
+    UcellAtForce_.setSize(n);
     forceCell_ = cells;
 
     const scalarField& epsI = eps_.primitiveField();
     const vectorField& UI = U.primitiveField();
     const scalar mu = fluid.mu;
+
+    // Interpolation to the particle centre: one set of tet weights per
+    // particle serves every interpolated field
+    autoPtr<interpolationCellPoint<vector>> UInterp, wInterp;
+    autoPtr<interpolationCellPoint<scalar>> epsInterp;
+    if (interpolateToParticle_)
+    {
+        UInterp.reset(new interpolationCellPoint<vector>(U));
+        epsInterp.reset(new interpolationCellPoint<scalar>(eps_));
+        if (needVorticity_)
+        {
+            wInterp.reset(new interpolationCellPoint<vector>(vorticity()));
+        }
+    }
+    const std::vector<dem::Vec3>& pos = sys.positions();
 
     for (label i = 0; i < n; ++i)
     {
@@ -474,8 +513,25 @@ void Foam::lsfb::demCoupling::evolve
         ps.v = toFoam(vel[i]);
         ps.omega = toFoam(omg[i]);
         ps.vOld = vOld_[i];
-        ps.Uf = UI[ps.celli];
-        ps.eps = epsI[ps.celli];
+        if (interpolateToParticle_)
+        {
+            const cellPointWeight cpw(mesh_, toFoam(pos[i]), ps.celli);
+            ps.Uf = UInterp->interpolate(cpw);
+            ps.eps = epsInterp->interpolate(cpw);
+            if (needVorticity_)
+            {
+                ps.vorticity = wInterp->interpolate(cpw);
+            }
+        }
+        else
+        {
+            ps.Uf = UI[ps.celli];
+            ps.eps = epsI[ps.celli];
+            if (needVorticity_)
+            {
+                ps.vorticity = vorticity()[ps.celli];
+            }
+        }
         ps.Ur = ps.Uf - ps.v;
         ps.magUr = mag(ps.Ur);
         ps.Re = ps.eps*rho_*ps.magUr*ps.d/mu;
@@ -501,6 +557,7 @@ void Foam::lsfb::demCoupling::evolve
         SuAll_[i] = total.Su;
         SpAll_[i] = total.Sp;
         UfAtForce_[i] = ps.Uf;
+        UcellAtForce_[i] = UI[ps.celli];
     }
 
     const auto t1 = clock::now();
@@ -524,8 +581,12 @@ void Foam::lsfb::demCoupling::evolve
     Fpf = Zero;
 
     //    The implicit drag the DEM actually applied over the sub-steps,
-    //    beta (u - v_mean), comes back from the DEM (dragForces), so the
-    //    fluid takes exactly the opposite momentum: v_mean = u - f_d/beta.
+    //    beta (u_p - v_mean), comes back from the DEM (dragForces), so the
+    //    fluid takes exactly the opposite momentum.  The fluid's source is
+    //    implicit in its cell velocity U_c: -beta U_c + beta (U_c* - f_d/beta)
+    //    with U_c* the cell velocity the force was evaluated with, which is
+    //    -f_d once U_c = U_c*, whether u_p was U_c* (interpolation cell) or
+    //    interpolated to the particle (cellPoint).
     const labelList& oldSlot = cloud_.oldSlot();
     const std::vector<dem::Vec3>& vNew = sys.velocities();
     const std::vector<dem::Vec3>* fDrag =
@@ -538,12 +599,12 @@ void Foam::lsfb::demCoupling::evolve
         const label c = forceCell_[j];
         const vector v(toFoam(vNew[i]));
 
-        vector vMean(v);
+        vector vMean(v + UcellAtForce_[j] - UfAtForce_[j]);
         vector fImplicit(SpAll_[j]*(UfAtForce_[j] - v));
         if (fDrag && SpAll_[j] > 0)
         {
             fImplicit = toFoam((*fDrag)[i]);
-            vMean = UfAtForce_[j] - fImplicit/SpAll_[j];
+            vMean = UcellAtForce_[j] - fImplicit/SpAll_[j];
         }
 
         K[c] += SpFluid_[j];
@@ -591,6 +652,10 @@ void Foam::lsfb::demCoupling::report(Ostream& os) const
         << "    void fraction: " << voidFractionModel_->type()
         << ", smoothing: ";
     smoothing_->writeCoeffs(os);
+    os  << nl << "    fluid velocity, void fraction, vorticity at the particle: "
+        << (interpolateToParticle_
+            ? "interpolated to its centre (cellPoint)"
+            : "its cell's (cell)");
     os  << nl << "    momentum source smoothed like eps: "
         << (smoothSources_ && smoothing_->active() ? "yes" : "no");
     os  << nl << "    bounded: ";

@@ -95,6 +95,10 @@ class demCoupling
         //- Smooth the momentum source with the void-fraction operator
         bool smoothSources_;
 
+        //- Fluid velocity, void fraction and vorticity at the particle:
+        //  interpolated to its centre (cellPoint) or its cell's (cell)
+        bool interpolateToParticle_;
+
         //- Bounds (if bounded)
         scalar epsMin_;
         scalar epsMax_;
@@ -130,6 +134,7 @@ class demCoupling
         List<vector> SuAll_;
         List<scalar> SpAll_;
         List<vector> UfAtForce_;
+        List<vector> UcellAtForce_;
         labelList forceCell_;
 
         //- Wall time of the last step [s]

@@ -5,9 +5,12 @@ Class
     Foam::lsfb::particleState
 
 Description
-    What a force model sees of one particle and of the fluid in its cell
-    (the "cell" interpolation of unresolved CFD-DEM: fluid quantities are
-    those of the cell holding the particle centre).
+    What a force model sees of one particle and of the fluid at it.  The
+    coupling fills Uf, eps and vorticity either with the values of the cell
+    holding the particle centre (couplingProperties interpolation cell) or
+    interpolated to the particle centre (interpolation cellPoint, as the
+    paper's finite-element code evaluates its fields at the particle); the
+    other fields (grad p, div tau, DU/Dt) are always cell values.
 
 SourceFiles
     (header only)
@@ -56,6 +59,10 @@ struct particleState
 
     //- Void fraction at the particle [-]
     scalar eps = 1;
+
+    //- Fluid vorticity curl(u) at the particle [1/s] (only when a force
+    //  needs it)
+    vector vorticity = Zero;
 
     //- Slip velocity Uf - v [m/s]
     vector Ur = Zero;

@@ -32,8 +32,7 @@ Foam::lsfb::forceSuSp Foam::lsfb::liftModels::Magnus::calc
     const fluidData& fluid
 ) const
 {
-    const vector& w =
-        fluidData::get(fluid.vorticity, "vorticity")[p.celli];
+    const vector& w = p.vorticity;
     const vector W = 0.5*w - p.omega;
 
     return forceSuSp

@@ -71,8 +71,7 @@ Foam::lsfb::forceSuSp Foam::lsfb::liftModels::SaffmanMei::calc
     const fluidData& fluid
 ) const
 {
-    const vector& w =
-        fluidData::get(fluid.vorticity, "vorticity")[p.celli];
+    const vector& w = p.vorticity;
 
     return forceSuSp(force(p.Ur, w, p.Re, p.d, fluid.rho, fluid.mu), 0);
 }
