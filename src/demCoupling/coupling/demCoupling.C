@@ -238,6 +238,7 @@ Foam::lsfb::demCoupling::demCoupling
     cloud_(mesh, g),
     voidFractionModel_(),
     smoothing_(),
+    sourceSmoothing_(),
     bounded_(false),
     smoothSources_(true),
     interpolateToParticle_(false),
@@ -360,6 +361,14 @@ Foam::lsfb::demCoupling::demCoupling
         const dictionary& vd = dict_.subDict("voidFraction");
         voidFractionModel_ = voidFractionModel::New(vd);
         smoothing_ = smoothingModel::New(vd.subDict("smoothing"));
+        // The momentum source is spread like the void fraction unless it
+        // has its own kernel (diffusion-based coarse graining, Sun and Xiao
+        // 2015, spreads the exchange over several d_p)
+        if (vd.found("sourceSmoothing"))
+        {
+            sourceSmoothing_ =
+                smoothingModel::New(vd.subDict("sourceSmoothing"));
+        }
         bounded_ = vd.get<bool>("bounded");
         smoothSources_ = vd.getOrDefault<bool>("smoothSources", true);
         if (bounded_)
@@ -618,15 +627,18 @@ void Foam::lsfb::demCoupling::evolve
     F /= rho_*V;
     Fpf /= V;
 
-    if (smoothSources_ && smoothing_->active())
+    const smoothingModel& sourceSmoothing =
+        sourceSmoothing_.valid() ? sourceSmoothing_() : smoothing_();
+    if (smoothSources_ && sourceSmoothing.active())
     {
         // Spread the source like the void fraction (see implicitDiffusion.H)
-        smoothing_->smooth(Ksp_);
-        smoothing_->smooth(Fexp_);
+        // or with its own kernel
+        sourceSmoothing.smooth(Ksp_);
+        sourceSmoothing.smooth(Fexp_);
         if (mesh_.time().writeTime())
         {
             // Output only: smoothed when written
-            smoothing_->smooth(Fpf_);
+            sourceSmoothing.smooth(Fpf_);
         }
     }
     Ksp_.correctBoundaryConditions();
@@ -657,7 +669,15 @@ void Foam::lsfb::demCoupling::report(Ostream& os) const
             ? "interpolated to its centre (cellPoint)"
             : "its cell's (cell)");
     os  << nl << "    momentum source smoothed like eps: "
-        << (smoothSources_ && smoothing_->active() ? "yes" : "no");
+        << (smoothSources_
+         && (sourceSmoothing_.valid()
+           ? sourceSmoothing_->active() : smoothing_->active())
+            ? "yes" : "no");
+    if (smoothSources_ && sourceSmoothing_.valid())
+    {
+        os  << ", with its own kernel: ";
+        sourceSmoothing_->writeCoeffs(os);
+    }
     os  << nl << "    bounded: ";
     if (bounded_)
     {

@@ -86,8 +86,12 @@ class demCoupling
         //- Void-fraction scheme
         autoPtr<voidFractionModel> voidFractionModel_;
 
-        //- Smoothing
+        //- Smoothing of the void fraction (eq. 40)
         autoPtr<smoothingModel> smoothing_;
+
+        //- Smoothing of the momentum source: the void fraction's, or its
+        //  own (voidFraction/sourceSmoothing, e.g. a wider kernel)
+        autoPtr<smoothingModel> sourceSmoothing_;
 
         //- Bound the void fraction?
         bool bounded_;
