@@ -486,7 +486,10 @@ void Foam::lsfb::demCloud::updateDiameters()
 void Foam::lsfb::demCloud::writePvd() const
 {
     const fileName dir(mesh_.time().path()/"VTK");
-    const scalar tNow = mesh_.time().value();
+    // The time value carries the round-off of its sum of steps (3000 steps
+    // of 1e-3 s end at 2.9999999999996, written as "3"): up to now means up
+    // to half a step from now
+    const scalar tNow = mesh_.time().value() + 0.5*mesh_.time().deltaTValue();
 
     // (time, file) of every demCloud_<time>.vtp up to now
     List<Tuple2<scalar, word>> entries;
@@ -502,7 +505,7 @@ void Foam::lsfb::demCloud::writePvd() const
                 name.substr(prefix.size(), name.size() - prefix.size() - 4)
             );
             scalar t = 0;
-            if (readScalar(tName, t) && t <= tNow + SMALL)
+            if (readScalar(tName, t) && t <= tNow)
             {
                 entries.append(Tuple2<scalar, word>(t, word(name)));
             }
