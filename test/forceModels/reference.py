@@ -86,11 +86,17 @@ def cases():
                 yield ("drag", law, e, Re)
     for ur, w, Re in LIFT:
         yield ("lift", "SaffmanMei", ur, w, Re)
+    # the factor on the lift's reaction in the fluid: Newton's third law (1)
+    # unless reactionFactor says otherwise (996.78 = rho_f: the paper's code)
+    for k in (None, 996.78, 0.0):
+        yield ("liftReaction", "SaffmanMei", k)
 
 if sys.argv[1] == "points":
     for c in cases():
         if c[0] == "drag":
             print(f"drag {c[1]} {c[2]!r} {c[3]!r} {d!r} {rho!r} {mu!r}")
+        elif c[0] == "liftReaction":
+            print(f"liftReaction SaffmanMei {'' if c[2] is None else repr(c[2])}")
         else:
             print("lift SaffmanMei " + " ".join(repr(x) for x in c[2] + c[3])
                   + f" {c[4]!r} {d!r} {rho!r} {mu!r}")
@@ -101,10 +107,16 @@ worst = {}
 nbad = 0
 for c, line in zip(cases(), lines):
     got = [float(x) for x in line.split()]
-    ref = [beta(c[1], c[2], c[3])] if c[0] == "drag" else list(saffman_mei(c[2], c[3], c[4]))
-    scale = max(abs(x) for x in ref)
+    if c[0] == "drag":
+        ref = [beta(c[1], c[2], c[3])]
+    elif c[0] == "liftReaction":
+        ref = [1.0 if c[2] is None else c[2]]
+    else:
+        ref = list(saffman_mei(c[2], c[3], c[4]))
+    scale = max(abs(x) for x in ref) or 1.0
     err = max(abs(g - r) for g, r in zip(got, ref))/scale
-    worst[c[1]] = max(worst.get(c[1], 0.0), err)
+    key = c[1] + (" reactionFactor" if c[0] == "liftReaction" else "")
+    worst[key] = max(worst.get(key, 0.0), err)
     if err > 1e-10:
         nbad += 1
         print(f"FAIL {c}: measured {got} expected {ref} rel err {err:.3e}")

@@ -69,6 +69,7 @@ void Foam::lsfb::demCoupling::readForces(const dictionary& dict)
 
         const particleForce& f = forces_.last();
         needGradP_ = needGradP_ || f.needsGradP();
+        needGradEps_ = needGradEps_ || f.needsGradEps();
         needVorticity_ = needVorticity_ || f.needsVorticity();
         needDivTau_ = needDivTau_ || f.needsDivTau();
         needDUDt_ = needDUDt_ || f.needsDUDt();
@@ -246,6 +247,7 @@ Foam::lsfb::demCoupling::demCoupling
     epsMax_(1),
     forces_(),
     needGradP_(false),
+    needGradEps_(false),
     needVorticity_(false),
     needDivTau_(false),
     needDUDt_(false),
@@ -442,12 +444,18 @@ void Foam::lsfb::demCoupling::evolve
     fluid.U = &U;
     fluid.eps = &eps_;
 
-    tmp<volVectorField> gradP, vorticity, divTau, DUDt;
+    tmp<volVectorField> gradP, gradEps, vorticity, divTau, DUDt;
     if (needGradP_)
     {
         gradP = fvc::grad(p);
         correctBarrierGradient(p, gradP.ref());
         fluid.gradP = &gradP();
+    }
+    if (needGradEps_)
+    {
+        gradEps = fvc::grad(eps_);
+        correctBarrierGradient(eps_, gradEps.ref());
+        fluid.gradEps = &gradEps();
     }
     if (needVorticity_)
     {
@@ -552,7 +560,8 @@ void Foam::lsfb::demCoupling::evolve
             total += fs;
             if (twoWay_ && f.entersFluid(model_))
             {
-                toFluid += fs;
+                const scalar k = f.fluidReactionFactor();
+                toFluid += (k == 1 ? fs : forceSuSp(k*fs.Su, k*fs.Sp));
             }
         }
 
@@ -693,10 +702,17 @@ void Foam::lsfb::demCoupling::report(Ostream& os) const
         os  << "        " << f.modelName() << ": ";
         f.writeCoeffs(os);
         os  << "; into fluid: "
-            << (twoWay_ && f.entersFluid(model_) ? "yes" : "no") << nl;
+            << (twoWay_ && f.entersFluid(model_) ? "yes" : "no");
+        if (twoWay_ && f.entersFluid(model_) && f.fluidReactionFactor() != 1)
+        {
+            os  << " (" << f.fluidReactionFactor() << " times its reaction:"
+                << " not Newton's third law)";
+        }
+        os  << nl;
     }
     os  << "    fields computed for the forces: grad(p) "
         << (needGradP_ ? "yes" : "no (not computed)")
+        << ", grad(eps) " << (needGradEps_ ? "yes" : "no (not computed)")
         << ", vorticity " << (needVorticity_ ? "yes" : "no (not computed)")
         << ", div(tau) " << (needDivTau_ ? "yes" : "no (not computed)")
         << ", DU/Dt " << (needDUDt_ ? "yes" : "no (not computed)") << nl

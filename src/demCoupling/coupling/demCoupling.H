@@ -112,6 +112,7 @@ class demCoupling
 
         //- Which optional fields are needed
         bool needGradP_;
+        bool needGradEps_;
         bool needVorticity_;
         bool needDivTau_;
         bool needDUDt_;

@@ -11,6 +11,7 @@ Description
         drag <law> <eps> <Re> <d> <rho> <mu>
             -> beta [kg/s], with |u - v| = Re mu/(eps rho d) (eq. 23)
         lift SaffmanMei <urx ury urz> <wx wy wz> <Re> <d> <rho> <mu>
+        liftReaction SaffmanMei [reactionFactor]
             -> the force vector [N]
 
     One result per line on stdout; test/forceModels/Allrun compares them
@@ -64,6 +65,20 @@ int main()
             const double magUr = Re*mu/(eps*rho*d);
             std::cout
                 << drags[law]->beta(eps, Re, d, magUr, rho, mu) << '\n';
+        }
+        else if (kind == "liftReaction")
+        {
+            // liftReaction <law> [k]: the factor on the fluid's share as read
+            // from the entry reactionFactor (absent: Newton's third law, 1)
+            dictionary dict;
+            dict.add("model", word(law));
+            double k;
+            if (is >> k)
+            {
+                dict.add("reactionFactor", k);
+            }
+            autoPtr<lsfb::liftModel> m(lsfb::liftModel::New(dict));
+            std::cout << m->fluidReactionFactor() << '\n';
         }
         else if (kind == "lift")
         {

@@ -55,6 +55,9 @@ public:
     //- Kinematic pressure gradient grad(p) [m/s2] (if requested)
     const volVectorField* gradP = nullptr;
 
+    //- Gradient of the void fraction [1/m] (if requested)
+    const volVectorField* gradEps = nullptr;
+
     //- Vorticity curl(U) [1/s] (if requested)
     const volVectorField* vorticity = nullptr;
 

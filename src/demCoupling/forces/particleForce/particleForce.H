@@ -102,6 +102,12 @@ public:
             return false;
         }
 
+        //- Does it need grad(eps)?
+        virtual bool needsGradEps() const
+        {
+            return false;
+        }
+
         //- Does it need curl(U)?
         virtual bool needsVorticity() const
         {
@@ -123,6 +129,13 @@ public:
         //- Does its reaction enter the fluid momentum equation of this
         //  VANS model (eq. 13 for A, eq. 15 for B)?
         virtual bool entersFluid(const vansModel model) const = 0;
+
+        //- Factor on the reaction this force puts into the fluid (1: Newton's
+        //  third law; a lift model can be told otherwise, see liftModel.H)
+        virtual scalar fluidReactionFactor() const
+        {
+            return 1;
+        }
 
         //- The force on one particle
         virtual forceSuSp calc

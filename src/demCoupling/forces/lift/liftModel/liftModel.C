@@ -16,8 +16,17 @@ namespace lsfb
 
 Foam::lsfb::liftModel::liftModel(const dictionary& dict)
 :
-    particleForce(dict)
-{}
+    particleForce(dict),
+    reactionFactor_(dict.getOrDefault<scalar>("reactionFactor", 1))
+{
+    if (!(reactionFactor_ >= 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "reactionFactor " << reactionFactor_ << " must be >= 0"
+            << " (1: the fluid takes the lift's reaction, Newton's third law)"
+            << exit(FatalIOError);
+    }
+}
 
 
 Foam::word Foam::lsfb::liftModel::modelName() const

@@ -13,7 +13,17 @@ Description
         lift
         {
             model   SaffmanMei;     // SaffmanMei | Magnus
+            reactionFactor  1;      // optional, default 1 (see below)
         }
+
+    reactionFactor scales the lift's reaction on the fluid only (the particle
+    always feels the law's force).  1 is Newton's third law.  The paper's code
+    (Lethe's VANS assemblers of 2022, read for comparison) added the lift, in
+    newtons, to a fluid momentum equation written per unit mass (kinematic
+    pressure), so its fluid felt rho_f = 996.78 times the reaction; the fluid
+    then carries a radial force of the order of the bed's weight, whose
+    pressure pushes the particles towards the faster fluid.  reactionFactor
+    996.78 reproduces that: a diagnostic of the paper's results, not physics.
 
 SourceFiles
     liftModel.C
@@ -35,6 +45,11 @@ class liftModel
 :
     public particleForce
 {
+    // Private Data
+
+        //- Factor on the reaction in the fluid (entry reactionFactor)
+        const scalar reactionFactor_;
+
 public:
 
     //- Runtime type information
@@ -76,6 +91,12 @@ public:
         virtual bool entersFluid(const vansModel) const
         {
             return true;
+        }
+
+        //- The entry reactionFactor (1 unless the case says otherwise)
+        virtual scalar fluidReactionFactor() const
+        {
+            return reactionFactor_;
         }
 };
 

@@ -1,0 +1,62 @@
+/*---------------------------------------------------------------------------*\
+    lsfbDemFoam: unresolved CFD-DEM for liquid-solid fluidized beds
+\*---------------------------------------------------------------------------*/
+
+#include "bedElasticity.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+namespace lsfb
+{
+namespace particleForces
+{
+    defineTypeNameAndDebug(bedElasticity, 0);
+    addToRunTimeSelectionTable(particleForce, bedElasticity, dictionary);
+}
+}
+}
+
+
+Foam::lsfb::particleForces::bedElasticity::bedElasticity
+(
+    const dictionary& dict
+)
+:
+    particleForce(dict),
+    C_(dict.getOrDefault<scalar>("C", 3.2))
+{
+    if (!(C_ >= 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "C " << C_ << " must be >= 0 (3.2: Foscolo & Gibilaro)"
+            << exit(FatalIOError);
+    }
+}
+
+
+Foam::lsfb::forceSuSp Foam::lsfb::particleForces::bedElasticity::calc
+(
+    const particleState& p,
+    const fluidData& fluid
+) const
+{
+    const vector& gradEps =
+        fluidData::get(fluid.gradEps, "grad(eps)")[p.celli];
+    const scalar rhoP = p.mass/p.Vp;
+    return forceSuSp
+    (
+        C_*mag(fluid.g)*p.d*(rhoP - fluid.rho)*p.Vp*gradEps,
+        0
+    );
+}
+
+
+void Foam::lsfb::particleForces::bedElasticity::writeCoeffs
+(
+    Ostream& os
+) const
+{
+    os  << "f = C g d (rho_p - rho_f) Vp grad(eps), C = " << C_
+        << " (particle bed model, Foscolo & Gibilaro 1984)";
+}
