@@ -5,6 +5,7 @@
 #include "demCoupling.H"
 #include "dragModel.H"
 #include "liftModel.H"
+#include "checkKeywords.H"
 #include "fvc.H"
 #include "calculatedFvPatchFields.H"
 #include "zeroGradientFvPatchFields.H"
@@ -54,18 +55,7 @@ void Foam::lsfb::demCoupling::readForces(const dictionary& dict)
         const word key(e.keyword());
         const dictionary& fd = e.dict();
 
-        if (key == "drag")
-        {
-            forces_.append(dragModel::New(fd).ptr());
-        }
-        else if (key == "lift")
-        {
-            forces_.append(liftModel::New(fd).ptr());
-        }
-        else
-        {
-            forces_.append(particleForce::New(key, fd).ptr());
-        }
+        forces_.append(newForce(key, fd).ptr());
 
         const particleForce& f = forces_.last();
         needGradP_ = needGradP_ || f.needsGradP();
@@ -86,6 +76,82 @@ void Foam::lsfb::demCoupling::readForces(const dictionary& dict)
             << "No 'drag' entry in forces: a fluidized bed needs a drag law"
             << exit(FatalIOError);
     }
+}
+
+
+Foam::autoPtr<Foam::lsfb::particleForce> Foam::lsfb::demCoupling::newForce
+(
+    const word& key,
+    const dictionary& fd
+)
+{
+    autoPtr<particleForce> f;
+    if (key == "drag")
+    {
+        f.reset(dragModel::New(fd).ptr());
+    }
+    else if (key == "lift")
+    {
+        f.reset(liftModel::New(fd).ptr());
+    }
+    else
+    {
+        f = particleForce::New(key, fd);
+    }
+    checkKeywords(fd, f->keywords());
+    return f;
+}
+
+
+bool Foam::lsfb::demCoupling::checkInput(const dictionary& dict)
+{
+    checkKeywords
+    (
+        dict,
+        {
+            "vansModel", "ddtVoidFraction", "coupling", "voidFraction",
+            "interpolation", "forces"
+        }
+    );
+
+    const dictionary& vd = dict.subDict("voidFraction");
+    checkKeywords
+    (
+        vd,
+        {
+            "model", "smoothing", "sourceSmoothing", "smoothSources",
+            "bounded", "minimum", "maximum"
+        }
+    );
+    for (const word s : {"smoothing", "sourceSmoothing"})
+    {
+        const dictionary* sd = vd.findDict(s);
+        if (sd)
+        {
+            checkKeywords(*sd, {"model", "length", "barriers"});
+            const dictionary* bd = sd->findDict("barriers");
+            if (bd)
+            {
+                for (const entry& b : *bd)
+                {
+                    if (b.isDict())
+                    {
+                        checkKeywords(b.dict(), {"point", "normal"});
+                    }
+                }
+            }
+        }
+    }
+
+    const dictionary& fd = dict.subDict("forces");
+    for (const entry& e : fd)
+    {
+        if (e.isDict())
+        {
+            newForce(e.keyword(), e.dict());
+        }
+    }
+    return true;
 }
 
 
@@ -230,6 +296,7 @@ Foam::lsfb::demCoupling::demCoupling
             IOobject::NO_WRITE
         )
     ),
+    inputChecked_(checkInput(dict_)),
     model_(vansModel::A),
     ddtVoidFraction_(dict_.getOrDefault<bool>("ddtVoidFraction", true)),
     twoWay_(true),

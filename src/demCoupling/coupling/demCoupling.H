@@ -62,6 +62,10 @@ class demCoupling
         //- constant/couplingProperties
         IOdictionary dict_;
 
+        //- Every entry of dict_ known (checked before the cloud is built,
+        //  i.e. before any insertion or settling)
+        bool inputChecked_;
+
         //- VANS model A or B
         vansModel model_;
 
@@ -154,6 +158,17 @@ class demCoupling
 
         //- Read the forces dictionary
         void readForces(const dictionary& dict);
+
+        //- One force model from its entry of forces
+        static autoPtr<particleForce> newForce
+        (
+            const word& key,
+            const dictionary& fd
+        );
+
+        //- Check every keyword of couplingProperties and build (and drop)
+        //  its models, so that bad input stops before any expensive work
+        static bool checkInput(const dictionary& dict);
 
         //- One-sided gradient next to particle-only barriers
         void correctBarrierGradient

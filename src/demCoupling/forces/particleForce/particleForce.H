@@ -32,6 +32,7 @@ SourceFiles
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
 #include "forceSuSp.H"
+#include "wordList.H"
 #include "particleState.H"
 #include "fluidData.H"
 #include "vansModel.H"
@@ -124,6 +125,12 @@ public:
         virtual bool needsDUDt() const
         {
             return false;
+        }
+
+        //- The entries its sub-dictionary may have (any other is an error)
+        virtual wordList keywords() const
+        {
+            return wordList();
         }
 
         //- Does its reaction enter the fluid momentum equation of this

@@ -97,6 +97,12 @@ public:
         ) const;
 
         //- The formula, for the start-up log
+        //- Entries of forces/drag
+        virtual wordList keywords() const
+        {
+            return wordList({"model", "form"});
+        }
+
         virtual void writeCoeffs(Ostream& os) const;
 };
 

@@ -77,6 +77,12 @@ public:
         //- Shown in the log as drag(<law>)
         virtual word modelName() const;
 
+        //- Entries of forces/drag
+        virtual wordList keywords() const
+        {
+            return wordList({"model"});
+        }
+
         //- The drag reaction enters the fluid in both VANS models
         virtual bool entersFluid(const vansModel) const
         {

@@ -70,6 +70,12 @@ public:
             const fluidData& fluid
         ) const;
 
+        //- Entries of forces/lift
+        virtual wordList keywords() const
+        {
+            return wordList({"model", "reactionFactor", "CL"});
+        }
+
         virtual void writeCoeffs(Ostream& os) const;
 };
 

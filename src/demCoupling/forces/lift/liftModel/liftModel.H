@@ -87,6 +87,12 @@ public:
         //- Shown in the log as lift(<law>)
         virtual word modelName() const;
 
+        //- Entries of forces/lift
+        virtual wordList keywords() const
+        {
+            return wordList({"model", "reactionFactor"});
+        }
+
         //- Lift is part of f'': enters the fluid in both models
         virtual bool entersFluid(const vansModel) const
         {

@@ -87,6 +87,12 @@ public:
             return true;
         }
 
+        //- Entries of forces/bedElasticity
+        virtual wordList keywords() const
+        {
+            return wordList({"C"});
+        }
+
         //- A fluid-particle interaction: the fluid takes its reaction
         virtual bool entersFluid(const vansModel) const
         {

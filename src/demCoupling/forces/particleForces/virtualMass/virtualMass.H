@@ -69,6 +69,12 @@ public:
         }
 
         //- Part of f''
+        //- Entries of forces/virtualMass
+        virtual wordList keywords() const
+        {
+            return wordList({"Cvm"});
+        }
+
         virtual bool entersFluid(const vansModel) const
         {
             return true;
