@@ -35,9 +35,11 @@ fvVectorMatrix UEqn
   - tviscous
  ==
   - fvm::Sp(Ksp, U)
+  + fvOptions(U)
 );
 
 UEqn.relax();
+fvOptions.constrain(UEqn);
 
 volScalarField rAU(1.0/UEqn.A());
 surfaceScalarField rAUf("Dp", fvc::interpolate(rAU));
@@ -66,4 +68,5 @@ if (pimple.momentumPredictor())
     {
         solve(UEqn == Fexp - fvc::grad(p));
     }
+    fvOptions.correct(U);
 }

@@ -57,6 +57,27 @@ setRefCell(p, pimple.dict(), pRefCell, pRefValue);
 mesh.setFluxRequired(p.name());
 
 // The coupling layer: particles, void fraction, forces
+// nu as a field, for OpenFOAM's porosity models in fvOptions (a
+// DarcyForchheimer distributor plate looks up "nu")
+volScalarField nuField
+(
+    IOobject
+    (
+        "nu",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    mesh,
+    nu
+);
+
+// system/fvOptions or constant/fvOptions (optional): OpenFOAM's momentum
+// sources and constraints on U, e.g. the pressure drop of a distributor
+// plate (explicitPorositySource); read before the particles are inserted
+#include "createFvOptions.H"
+
 lsfb::demCoupling coupling(mesh, rhoFluid.value(), nu, g.value());
 
 const volScalarField& eps = coupling.voidFraction();

@@ -40,6 +40,7 @@ Usage
 #include "pimpleControl.H"
 #include "demCoupling.H"
 #include "gravityMeshObject.H"
+#include "fvOptions.H"
 
 #include <chrono>
 

@@ -53,6 +53,7 @@
                 U = HbyA + rAU*(Fexp - fvc::grad(p));
             }
             U.correctBoundaryConditions();
+            fvOptions.correct(U);
         }
     }
 
