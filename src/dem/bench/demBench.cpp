@@ -187,7 +187,37 @@ double timeLiggghts(const dem::System& bed, const Bed& b, const std::string& dir
 
 }  // namespace
 
+const char* const usage =
+    "usage: demBench [options]\n"
+    "  Particle-steps per second of libdem on the paper's packed beds and of LIGGGHTS on the\n"
+    "  same beds, in the same invocation (prints numbers; never a timed test).\n"
+    "  --beds LIST         beds to run, of alumina,alginate (default: alumina,alginate)\n"
+    "  --n N               particles per bed (default: the paper's count, 72400 / 107960)\n"
+    "  --steps S           DEM steps timed per run (default: 2000)\n"
+    "  --threads LIST      libdem thread counts (default: 1,2)\n"
+    "  --repeat R          timings per configuration, interleaved; the best counts (default: 3)\n"
+    "  --workdir DIR       packed beds and LIGGGHTS runs (default: /tmp/dem-bench)\n"
+    "  --pack-threads T    threads for packing a bed that is not cached yet (default: 1)\n"
+    "  --liggghts 0|1      also run LIGGGHTS (default: 1)\n"
+    "  --ligsteps S        LIGGGHTS steps (default: the value of --steps)\n"
+    "  --lig2 0|1          also LIGGGHTS on 2 MPI ranks (default: 0)\n"
+    "  --liggghts-dir DIR  the LIGGGHTS inputs (common.in; default: " LSFB_LIGGGHTS_DIR ")\n"
+    "  --skin F            neighbour-list skin over d (default: the library's)\n"
+    "  --inner-skin F      inner skin over d (default: the library's)\n"
+    "  -h, --help          this text\n";
+
 int main(int argc, char** argv) {
+  for (int a = 1; a < argc; ++a) {
+    const std::string k = argv[a];
+    if (k == "-h" || k == "--help") {
+      std::cout << usage;
+      return 0;
+    }
+  }
+  if (argc % 2 == 0) {
+    std::cerr << "demBench: option " << argv[argc - 1] << " needs a value\n" << usage;
+    return 2;
+  }
   std::string beds = "alumina,alginate", threads = "1,2", workdir = "/tmp/dem-bench";
   std::string ligDir = LSFB_LIGGGHTS_DIR;
   long n = 0;
@@ -221,8 +251,10 @@ int main(int argc, char** argv) {
       gInnerSkin = std::atof(v.c_str());
     else if (k == "--liggghts-dir")
       ligDir = v;
+    else if (k == "--pack-threads")
+      packThreads = std::max(1, std::atoi(v.c_str()));
     else {
-      std::cerr << "unknown option " << k << "\n";
+      std::cerr << "demBench: unknown option " << k << "\n" << usage;
       return 2;
     }
   }

@@ -7,12 +7,23 @@
  */
 #include <chrono>
 #include <iostream>
+#include <string>
 
 #include "dem/PackBed.hpp"
 
 int main(int argc, char** argv) {
+  const char* const usage =
+      "usage: demPackBed INPUT\n"
+      "  Packs a bed of spheres in a vertical cylinder as INPUT (key-value file, format:\n"
+      "  src/dem/README.md) says, and writes it as a libdem restart (entry output) and a VTK\n"
+      "  file (entry vtp), then prints the bed's height, solid fraction and contacts.\n"
+      "  -h, --help   this text\n";
+  if (argc == 2 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help")) {
+    std::cout << usage;
+    return 0;
+  }
   if (argc != 2) {
-    std::cerr << "usage: demPackBed input-file   (format: src/dem/README.md)\n";
+    std::cerr << "demPackBed: one input file expected\n" << usage;
     return 2;
   }
   try {
