@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demCloud.H"
+#include "checkKeywords.H"
 #include "dem/Insertion.hpp"
 #include "Time.H"
 #include "OSspecific.H"
@@ -65,6 +66,104 @@ void Foam::lsfb::demCloud::readMaterials(const dictionary& dict)
             FatalIOErrorInFunction(md)
                 << "Material " << m.name << ": " << err.what()
                 << exit(FatalIOError);
+        }
+    }
+}
+
+
+void Foam::lsfb::demCloud::checkInput(const dictionary& dict)
+{
+    checkKeywords
+    (
+        dict,
+        {
+            "timeStep", "frozen", "bedBase", "settings", "materials", "pairs",
+            "walls", "particles"
+        }
+    );
+    // each sub-dictionary of a list of named sub-dictionaries
+    auto each = [](const dictionary* d, const wordList& valid)
+    {
+        if (!d)
+        {
+            return;
+        }
+        for (const entry& e : *d)
+        {
+            if (e.isDict())
+            {
+                checkKeywords(e.dict(), valid);
+            }
+        }
+    };
+    const dictionary* sd = dict.findDict("settings");
+    if (sd)
+    {
+        checkKeywords
+        (
+            *sd,
+            {
+                "threads", "rayleighFraction", "skinFraction", "reorderEvery",
+                "contactModel", "rollingModel"
+            }
+        );
+    }
+    each
+    (
+        dict.findDict("materials"),
+        wordList
+        ({
+            "density", "youngsModulus", "poissonRatio", "restitution",
+            "slidingFriction", "rollingFriction"
+        })
+    );
+    each
+    (
+        dict.findDict("pairs"),
+        wordList
+        ({
+            "materials", "restitution", "slidingFriction", "rollingFriction"
+        })
+    );
+    each
+    (
+        dict.findDict("walls"),
+        {
+            "type", "material", "point", "normal", "halfExtent", "centre",
+            "radius", "zMin", "zMax", "file"
+        }
+    );
+    const dictionary* pd = dict.findDict("particles");
+    if (pd)
+    {
+        checkKeywords(*pd, {"source", "file", "insertion"});
+        const dictionary* id = pd->findDict("insertion");
+        if (id)
+        {
+            checkKeywords
+            (
+                *id,
+                {
+                    "number", "diameter", "material", "seed", "velocity",
+                    "region", "settle", "writePackedBed"
+                }
+            );
+            const dictionary* rd = id->findDict("region");
+            if (rd)
+            {
+                checkKeywords
+                (
+                    *rd, {"type", "min", "max", "centre", "radius", "zMin", "zMax"}
+                );
+            }
+            const dictionary* st = id->findDict("settle");
+            if (st)
+            {
+                checkKeywords
+                (
+                    *st, {"timeStep", "maxTime", "checkInterval", "dampingTime"}
+                );
+            }
         }
     }
 }
@@ -562,6 +661,8 @@ Foam::lsfb::demCloud::demCloud(const fvMesh& mesh, const vector& g)
     dMax_(0),
     dMean_(0)
 {
+    checkInput(dict_);
+
     if (!dict_.readIfPresent("timeStep", timeStep_) || timeStep_ <= 0)
     {
         FatalIOErrorInFunction(dict_)

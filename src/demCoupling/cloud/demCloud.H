@@ -110,6 +110,9 @@ class demCloud
         //- Read materials; returns the material indices by name
         void readMaterials(const dictionary& dict);
 
+        //- Every entry of demProperties known (before any work)
+        static void checkInput(const dictionary& dict);
+
         //- Read pair properties (optional)
         void readPairs(const dictionary& dict);
 
