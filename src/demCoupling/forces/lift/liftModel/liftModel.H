@@ -23,7 +23,7 @@ Description
     pressure), so its fluid felt rho_f = 996.78 times the reaction; the fluid
     then carries a radial force of the order of the bed's weight, whose
     pressure pushes the particles towards the faster fluid.  reactionFactor
-    996.78 reproduces that: a diagnostic of the paper's results, not physics.
+    996.78 mimics that: a diagnostic of the paper's results, not physics.
 
 SourceFiles
     liftModel.C
