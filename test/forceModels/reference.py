@@ -79,6 +79,19 @@ def saffman_mei(ur, w, Re):     # eqs. 31-34 with Saffman's 1.615 (not the mispr
     c = 1.615*Cs*d*d*math.sqrt(mu*rho)/math.sqrt(mw)
     return tuple(c*x for x in cross(ur, w))
 
+# The particle bed model (Foscolo & Gibilaro 1984): the particle phase feels, per unit bed
+# volume, E grad(eps) with the elasticity E = 3.2 g d (1 - eps)(rho_p - rho_f) that gives their
+# elastic wave speed u_e = sqrt(E/(rho_p (1 - eps))); per particle, divide by the number of
+# particles per unit volume, (1 - eps)/V_p.  (eps cancels: the per-particle force must not
+# depend on the eps at which it is derived.)
+ELASTIC = [((0.0, 0.0, 10.0), 3.087e-3, 3585.9, 0.45), ((3.0, -4.0, 0.5), 2.664e-3, 1028.8, 0.7),
+           ((0.0, 0.0, 0.0), 3.087e-3, 3585.9, 0.55)]
+
+def bed_elasticity(grad, dp, rhop, e):
+    E = 3.2*9.81*dp*(1 - e)*(rhop - rho)
+    n = (1 - e)/(math.pi*dp**3/6)
+    return tuple(E*x/n for x in grad)
+
 def cases():
     for law in LAWS:
         for e in EPS:
@@ -90,6 +103,8 @@ def cases():
     # unless reactionFactor says otherwise (996.78 = rho_f: the paper's code)
     for k in (None, 996.78, 0.0):
         yield ("liftReaction", "SaffmanMei", k)
+    for grad, dp, rhop, e in ELASTIC:
+        yield ("bedElasticity", "-", grad, dp, rhop, e)
 
 if sys.argv[1] == "points":
     for c in cases():
@@ -97,6 +112,9 @@ if sys.argv[1] == "points":
             print(f"drag {c[1]} {c[2]!r} {c[3]!r} {d!r} {rho!r} {mu!r}")
         elif c[0] == "liftReaction":
             print(f"liftReaction SaffmanMei {'' if c[2] is None else repr(c[2])}")
+        elif c[0] == "bedElasticity":
+            print("bedElasticity - " + " ".join(repr(x) for x in c[2])
+                  + f" {c[3]!r} {c[4]!r} {rho!r} 9.81")
         else:
             print("lift SaffmanMei " + " ".join(repr(x) for x in c[2] + c[3])
                   + f" {c[4]!r} {d!r} {rho!r} {mu!r}")
@@ -111,11 +129,13 @@ for c, line in zip(cases(), lines):
         ref = [beta(c[1], c[2], c[3])]
     elif c[0] == "liftReaction":
         ref = [1.0 if c[2] is None else c[2]]
+    elif c[0] == "bedElasticity":
+        ref = list(bed_elasticity(c[2], c[3], c[4], c[5]))
     else:
         ref = list(saffman_mei(c[2], c[3], c[4]))
     scale = max(abs(x) for x in ref) or 1.0
     err = max(abs(g - r) for g, r in zip(got, ref))/scale
-    key = c[1] + (" reactionFactor" if c[0] == "liftReaction" else "")
+    key = {"liftReaction": "SaffmanMei reactionFactor", "bedElasticity": "bedElasticity"}.get(c[0], c[1])
     worst[key] = max(worst.get(key, 0.0), err)
     if err > 1e-10:
         nbad += 1

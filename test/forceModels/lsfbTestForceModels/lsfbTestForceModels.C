@@ -12,6 +12,7 @@ Description
             -> beta [kg/s], with |u - v| = Re mu/(eps rho d) (eq. 23)
         lift SaffmanMei <urx ury urz> <wx wy wz> <Re> <d> <rho> <mu>
         liftReaction SaffmanMei [reactionFactor]
+        bedElasticity - <gx gy gz> <d> <rhoP> <rhoF> <g>
             -> the force vector [N]
 
     One result per line on stdout; test/forceModels/Allrun compares them
@@ -21,6 +22,8 @@ Description
 
 #include "dragModel.H"
 #include "liftModel.H"
+#include "bedElasticity.H"
+#include "particleForce.H"
 #include "SaffmanMei.H"
 #include "HashTable.H"
 
@@ -65,6 +68,24 @@ int main()
             const double magUr = Re*mu/(eps*rho*d);
             std::cout
                 << drags[law]->beta(eps, Re, d, magUr, rho, mu) << '\n';
+        }
+        else if (kind == "bedElasticity")
+        {
+            // bedElasticity - <gx gy gz> <d> <rhoP> <rhoF> <g>: the force of
+            // the model built through the force selector (C as its default)
+            double gx, gy, gz, d, rhoP, rhoF, g;
+            is >> gx >> gy >> gz >> d >> rhoP >> rhoF >> g;
+            dictionary dict;
+            autoPtr<lsfb::particleForce> m
+            (
+                lsfb::particleForce::New("bedElasticity", dict)
+            );
+            const vector f =
+                lsfb::particleForces::bedElasticity::force
+                (
+                    3.2, vector(gx, gy, gz), d, rhoP, rhoF, g
+                );
+            std::cout << f.x() << ' ' << f.y() << ' ' << f.z() << '\n';
         }
         else if (kind == "liftReaction")
         {

@@ -4,6 +4,7 @@
 
 #include "bedElasticity.H"
 #include "addToRunTimeSelectionTable.H"
+#include "mathematicalConstants.H"
 
 namespace Foam
 {
@@ -35,6 +36,21 @@ Foam::lsfb::particleForces::bedElasticity::bedElasticity
 }
 
 
+Foam::vector Foam::lsfb::particleForces::bedElasticity::force
+(
+    const scalar C,
+    const vector& gradEps,
+    const scalar d,
+    const scalar rhoP,
+    const scalar rhoF,
+    const scalar g
+)
+{
+    const scalar Vp = constant::mathematical::pi/6*d*d*d;
+    return C*g*d*(rhoP - rhoF)*Vp*gradEps;
+}
+
+
 Foam::lsfb::forceSuSp Foam::lsfb::particleForces::bedElasticity::calc
 (
     const particleState& p,
@@ -43,10 +59,9 @@ Foam::lsfb::forceSuSp Foam::lsfb::particleForces::bedElasticity::calc
 {
     const vector& gradEps =
         fluidData::get(fluid.gradEps, "grad(eps)")[p.celli];
-    const scalar rhoP = p.mass/p.Vp;
     return forceSuSp
     (
-        C_*mag(fluid.g)*p.d*(rhoP - fluid.rho)*p.Vp*gradEps,
+        force(C_, gradEps, p.d, p.mass/p.Vp, fluid.rho, mag(fluid.g)),
         0
     );
 }

@@ -99,6 +99,17 @@ public:
             return true;
         }
 
+        //- The force on one particle [N]
+        static vector force
+        (
+            const scalar C,
+            const vector& gradEps,
+            const scalar d,
+            const scalar rhoP,
+            const scalar rhoF,
+            const scalar g
+        );
+
         virtual forceSuSp calc
         (
             const particleState& p,
