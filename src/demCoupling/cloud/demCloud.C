@@ -977,21 +977,52 @@ void Foam::lsfb::demCloud::locate(const bool fatalIO)
 }
 
 
-Foam::scalar Foam::lsfb::demCloud::bedHeight() const
+Foam::scalar Foam::lsfb::demCloud::bedTop(const scalar percentile) const
 {
     const std::vector<dem::Vec3>& pos = system_->positions();
+    const std::vector<double>& r = system_->radii();
     if (pos.empty())
     {
-        return 0;
+        return bedBase_;
     }
-    std::vector<double> z(pos.size());
+    std::vector<double> top(pos.size());
     for (std::size_t i = 0; i < pos.size(); ++i)
     {
-        z[i] = pos[i].z();
+        top[i] = pos[i].z() + r[i];
     }
-    const std::size_t k = std::min(z.size() - 1, std::size_t(0.99*z.size()));
-    std::nth_element(z.begin(), z.begin() + k, z.end());
-    return z[k] - bedBase_;
+    // linear interpolation between order statistics (numpy's default)
+    const double q = 0.01*percentile*(top.size() - 1);
+    const std::size_t k = std::min(top.size() - 1, std::size_t(q));
+    std::nth_element(top.begin(), top.begin() + k, top.end());
+    const double lo = top[k];
+    if (k + 1 >= top.size())
+    {
+        return lo;
+    }
+    const double hi = *std::min_element(top.begin() + k + 1, top.end());
+    return lo + (q - k)*(hi - lo);
+}
+
+
+Foam::scalar Foam::lsfb::demCloud::totalMass() const
+{
+    scalar M = 0;
+    for (const double m : system_->masses())
+    {
+        M += m;
+    }
+    return M;
+}
+
+
+Foam::scalar Foam::lsfb::demCloud::totalVolume() const
+{
+    scalar V = 0;
+    for (const double r : system_->radii())
+    {
+        V += 4.0/3.0*constant::mathematical::pi*r*r*r;
+    }
+    return V;
 }
 
 

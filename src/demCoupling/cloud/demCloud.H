@@ -244,8 +244,19 @@ public:
         //                  FatalIOError of demProperties (start-up)
         void locate(const bool fatalIO = false);
 
-        //- Bed height: 99th percentile of particle z minus the bed base [m]
-        scalar bedHeight() const;
+        //- Bed top: the given percentile of the particles' top heights
+        //  z + r [m] (the definition of bin/lsfbBedAnalysis)
+        scalar bedTop(const scalar percentile = 99) const;
+
+        //- Bed height H_b: bedTop(99) minus the bed base [m]
+        scalar bedHeight() const
+        {
+            return bedTop(99) - bedBase_;
+        }
+
+        //- Total particle mass [kg] and solid volume [m3]
+        scalar totalMass() const;
+        scalar totalVolume() const;
 
         //- Write particles (cloud, restart, VTK) for the current time
         void write() const;

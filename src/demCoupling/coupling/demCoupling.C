@@ -39,6 +39,14 @@ inline double seconds
 
 } // End anonymous namespace
 
+namespace Foam
+{
+namespace lsfb
+{
+    defineTypeNameAndDebug(demCouplingRef, 0);
+}
+}
+
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -119,8 +127,8 @@ bool Foam::lsfb::demCoupling::checkInput(const dictionary& dict)
     (
         vd,
         {
-            "model", "smoothing", "sourceSmoothing", "smoothSources",
-            "bounded", "minimum", "maximum"
+            "model", "wallExclusion", "smoothing", "sourceSmoothing",
+            "smoothSources", "bounded", "minimum", "maximum"
         }
     );
     for (const word s : {"smoothing", "sourceSmoothing"})
@@ -375,7 +383,8 @@ Foam::lsfb::demCoupling::demCoupling
         zeroGradientFvPatchVectorField::typeName
     ),
     wallDEM_(0),
-    wallCoupling_(0)
+    wallCoupling_(0),
+    registration_(mesh, *this)
 {
     if (Pstream::parRun())
     {
@@ -738,6 +747,9 @@ void Foam::lsfb::demCoupling::report(Ostream& os) const
         << "    d(eps)/dt in continuity: "
         << (ddtVoidFraction_ ? "on" : "off") << nl
         << "    void fraction: " << voidFractionModel_->type()
+        << (dict_.subDict("voidFraction")
+               .getOrDefault<bool>("wallExclusion", false)
+            ? " (wallExclusion: over the volume the centres reach)" : "")
         << ", smoothing: ";
     smoothing_->writeCoeffs(os);
     os  << nl << "    fluid velocity, void fraction, vorticity at the particle: "

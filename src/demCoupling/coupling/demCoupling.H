@@ -46,11 +46,58 @@ SourceFiles
 #include "volFields.H"
 #include "surfaceFields.H"
 #include "PtrList.H"
+#include "regIOobject.H"
 
 namespace Foam
 {
 namespace lsfb
 {
+
+class demCoupling;
+
+/*---------------------------------------------------------------------------*\
+    demCouplingRef: the coupling, found in the mesh registry as "demCoupling"
+    by function objects (bedStatistics) that need the particles
+\*---------------------------------------------------------------------------*/
+
+class demCouplingRef
+:
+    public regIOobject
+{
+    const demCoupling& coupling_;
+
+public:
+
+    TypeName("demCouplingRef");
+
+    demCouplingRef(const fvMesh& mesh, const demCoupling& c)
+    :
+        regIOobject
+        (
+            IOobject
+            (
+                "demCoupling",
+                mesh.time().constant(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                true
+            )
+        ),
+        coupling_(c)
+    {}
+
+    const demCoupling& coupling() const
+    {
+        return coupling_;
+    }
+
+    virtual bool writeData(Ostream&) const
+    {
+        return true;
+    }
+};
+
 
 class demCoupling
 {
@@ -150,6 +197,9 @@ class demCoupling
         scalar wallDEM_;
         scalar wallCoupling_;
 
+        //- Registration in the mesh registry (for function objects)
+        demCouplingRef registration_;
+
 
     // Private Member Functions
 
@@ -196,6 +246,17 @@ public:
 
 
     // Member Functions
+
+        //- Fluid density [kg/m3] and gravity [m/s2]
+        scalar rho() const
+        {
+            return rho_;
+        }
+
+        const vector& g() const
+        {
+            return g_;
+        }
 
         //- The particles
         demCloud& cloud()

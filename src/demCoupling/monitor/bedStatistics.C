@@ -1,0 +1,603 @@
+/*---------------------------------------------------------------------------*\
+    lsfbDemFoam: unresolved CFD-DEM for liquid-solid fluidized beds
+\*---------------------------------------------------------------------------*/
+
+#include "bedStatistics.H"
+#include "demCoupling.H"
+#include "checkKeywords.H"
+#include "volFields.H"
+#include "addToRunTimeSelectionTable.H"
+
+#include "IFstream.H"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(bedStatistics, 0);
+    addToRunTimeSelectionTable(functionObject, bedStatistics, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::bedStatistics::bedStatistics
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    floor_(-GREAT),
+    dz_(0.01),
+    percentile_(99),
+    trendWindow_(2),
+    minAverage_(2),
+    batches_(10),
+    tolPorosity_(0.003),
+    tolPressureDrop_(0.005),
+    stopAtConvergence_(true),
+    pName_("p"),
+    geometryDone_(false),
+    area_(0),
+    nSlices_(0),
+    firstSlice_(0),
+    onset_(-1),
+    status_("not steady"),
+    stopping_(false),
+    ended_(false)
+{
+    read(dict);
+}
+
+
+// * * * * * * * * * * * * * * Member Functions * * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+
+    lsfb::checkKeywords
+    (
+        dict,
+        {
+            // functionObject controls
+            "type", "libs", "enabled", "log", "region", "timeStart",
+            "timeEnd", "executeControl", "executeInterval", "writeControl",
+            "writeInterval",
+            // bedStatistics
+            "floor", "sliceThickness", "percentile", "trendWindow",
+            "minAverage", "batches", "tolerances", "stopAtConvergence", "p"
+        }
+    );
+
+    floor_ = dict.getOrDefault<scalar>("floor", -GREAT);
+    dz_ = dict.getOrDefault<scalar>("sliceThickness", 0.01);
+    percentile_ = dict.getOrDefault<scalar>("percentile", 99);
+    trendWindow_ = dict.getOrDefault<scalar>("trendWindow", 2);
+    minAverage_ = dict.getOrDefault<scalar>("minAverage", 2);
+    batches_ = dict.getOrDefault<label>("batches", 10);
+    stopAtConvergence_ = dict.getOrDefault<bool>("stopAtConvergence", true);
+    pName_ = dict.getOrDefault<word>("p", "p");
+    if (const dictionary* td = dict.findDict("tolerances"))
+    {
+        lsfb::checkKeywords(*td, {"porosity", "pressureDrop"});
+        tolPorosity_ = td->getOrDefault<scalar>("porosity", 0.003);
+        tolPressureDrop_ = td->getOrDefault<scalar>("pressureDrop", 0.005);
+    }
+
+    auto positive = [&](const char* key, const scalar v)
+    {
+        if (!(v > 0))
+        {
+            FatalIOErrorInFunction(dict)
+                << "bedStatistics '" << name() << "': '" << key
+                << "' must be > 0, got " << v << exit(FatalIOError);
+        }
+    };
+    positive("sliceThickness", dz_);
+    positive("trendWindow", trendWindow_);
+    positive("minAverage", minAverage_);
+    positive("tolerances/porosity", tolPorosity_);
+    positive("tolerances/pressureDrop", tolPressureDrop_);
+    if (percentile_ <= 0 || percentile_ > 100)
+    {
+        FatalIOErrorInFunction(dict)
+            << "bedStatistics '" << name() << "': 'percentile' must be in"
+            << " (0, 100], got " << percentile_ << exit(FatalIOError);
+    }
+    if (batches_ < 2 || batches_ > 30)
+    {
+        FatalIOErrorInFunction(dict)
+            << "bedStatistics '" << name() << "': 'batches' must be in"
+            << " [2, 30], got " << batches_ << exit(FatalIOError);
+    }
+    return true;
+}
+
+
+Foam::fileName Foam::functionObjects::bedStatistics::outputDir() const
+{
+    const Time& runTime = time_;
+    return
+        runTime.globalPath()/functionObject::outputPrefix/name()
+       /runTime.timeName(runTime.startTime().value());
+}
+
+
+void Foam::functionObjects::bedStatistics::buildGeometry()
+{
+    const lsfb::demCoupling& c =
+        mesh_.lookupObject<lsfb::demCouplingRef>("demCoupling").coupling();
+    if (floor_ == -GREAT)
+    {
+        floor_ = c.cloud().bedBase();
+    }
+
+    const scalarField& V = mesh_.V();
+    const vectorField& C = mesh_.C();
+    const boundBox& bb = mesh_.bounds();
+    const scalar height = bb.max().z() - bb.min().z();
+
+    // Cross-section of a prismatic column: its volume over its height
+    area_ = gSum(V)/height;
+
+    // Slices of dz from one slice below the floor (the particle-free
+    // calming zone, where p is the bed's inlet pressure) up to the top
+    scalar zLow = floor_ - dz_;
+    firstSlice_ = 1;
+    if (zLow < bb.min().z() - SMALL)
+    {
+        zLow = floor_;
+        firstSlice_ = 0;
+    }
+    nSlices_ = label(std::floor((bb.max().z() - zLow)/dz_ + 1e-9));
+    if (nSlices_ < firstSlice_ + 3)
+    {
+        FatalErrorInFunction
+            << "bedStatistics '" << name() << "': the column above the"
+            << " floor " << floor_ << " m holds fewer than 3 slices of "
+            << dz_ << " m" << exit(FatalError);
+    }
+    sliceOfCell_.setSize(mesh_.nCells());
+    sliceV_.setSize(nSlices_, Zero);
+    sliceZ_.setSize(nSlices_, Zero);
+    forAll(C, i)
+    {
+        const label s = label(std::floor((C[i].z() - zLow)/dz_));
+        sliceOfCell_[i] = (s >= 0 && s < nSlices_) ? s : -1;
+        if (sliceOfCell_[i] >= 0)
+        {
+            sliceV_[s] += V[i];
+            sliceZ_[s] += V[i]*C[i].z();
+        }
+    }
+    Pstream::listCombineGather(sliceV_, plusEqOp<scalar>());
+    Pstream::listCombineScatter(sliceV_);
+    Pstream::listCombineGather(sliceZ_, plusEqOp<scalar>());
+    Pstream::listCombineScatter(sliceZ_);
+    // Each slice's pressure sits at its cells' mean height (1 cm slices on
+    // 8.33 mm cells hold one or two cell layers): fit against that
+    forAll(sliceZ_, s)
+    {
+        sliceZ_[s] =
+            sliceV_[s] > 0
+          ? sliceZ_[s]/sliceV_[s]
+          : zLow + (s + 0.5)*dz_;
+    }
+
+    readPrevious();
+
+    if (Pstream::master())
+    {
+        mkDir(outputDir());
+        bedFile_.reset(new OFstream(outputDir()/"bed.dat"));
+        bedFile_()
+            << "# bedStatistics: floor " << floor_ << " m, area " << area_
+            << " m2, slices " << dz_ << " m, bed top: " << percentile_
+            << "th percentile of z + r" << nl
+            << "# time bedHeight epsHeight(eq36) epsSlope(eq37) dP(Pa)"
+            << " dPeq35(Pa)" << endl;
+    }
+    geometryDone_ = true;
+}
+
+
+bool Foam::functionObjects::bedStatistics::testOnset(const std::size_t j)
+{
+    namespace ss = lsfb::steadyState;
+    const double t = t_[j];
+    if (t - t_.front() < trendWindow_*(1 - 1e-9))
+    {
+        return false;
+    }
+    const std::size_t i0 = ss::indexAt(t_, t - trendWindow_);
+    const std::vector<double> tw(t_.begin() + i0, t_.begin() + j + 1);
+    const std::vector<double> Hw(H_.begin() + i0, H_.begin() + j + 1);
+    // the height change that moves eq. 36 by the porosity tolerance
+    const scalar H = H_[j];
+    const scalar e = epsHeight_[j];
+    const scalar tolH = (e < 1 && H > 0) ? tolPorosity_*H/(1 - e) : GREAT;
+    if (ss::trendless(tw, Hw, 0, batches_, ss::t975(batches_ - 2), tolH))
+    {
+        onset_ = t_[i0];
+        status_ = "not converged";
+        return true;
+    }
+    return false;
+}
+
+
+void Foam::functionObjects::bedStatistics::readPrevious()
+{
+    // A restarted run continues the series of the run it continues: the
+    // rows of postProcessing/<name>/*/bed.dat up to this run's start time
+    const fileName dir(time_.globalPath()/functionObject::outputPrefix/name());
+    const scalar tStart = time_.startTime().value();
+    const scalar tol = 0.5*time_.deltaTValue();
+    std::vector<std::array<double, 6>> rows;
+    for (const fileName& sub : readDir(dir, fileName::DIRECTORY))
+    {
+        IFstream is(dir/sub/"bed.dat");
+        if (!is.good())
+        {
+            continue;
+        }
+        string line;
+        while (is.getLine(line))
+        {
+            if (line.empty() || line[0] == '#')
+            {
+                continue;
+            }
+            std::istringstream ls(line);
+            std::array<double, 6> r;
+            bool ok = true;
+            for (double& v : r)
+            {
+                std::string tok;
+                if (!(ls >> tok))
+                {
+                    ok = false;
+                    break;
+                }
+                v = std::strtod(tok.c_str(), nullptr);
+            }
+            if (ok && r[0] < tStart + tol)
+            {
+                rows.push_back(r);
+            }
+        }
+    }
+    std::sort
+    (
+        rows.begin(), rows.end(),
+        [](const std::array<double, 6>& a, const std::array<double, 6>& b)
+        {
+            return a[0] < b[0];
+        }
+    );
+    for (const std::array<double, 6>& r : rows)
+    {
+        if (!t_.empty() && r[0] < t_.back() + tol)
+        {
+            continue;   // the same time in two folders
+        }
+        t_.push_back(r[0]);
+        H_.push_back(r[1]);
+        epsHeight_.push_back(r[2]);
+        epsSlope_.push_back(r[3]);
+        dP_.push_back(r[4]);
+        dP35_.push_back(r[5]);
+        update(true);
+    }
+    if (!t_.empty())
+    {
+        Info<< type() << ' ' << name() << ": continues " << label(t_.size())
+            << " samples up to t = " << t_.back() << " s";
+        if (onset_ >= 0)
+        {
+            Info<< " (pseudo-steady from " << onset_ << " s)";
+        }
+        Info<< endl;
+    }
+}
+
+
+void Foam::functionObjects::bedStatistics::update(const bool replay)
+{
+    const double t = t_.back();
+    const scalar H = H_.back();
+    const scalar epsH = epsHeight_.back();
+    namespace ss = lsfb::steadyState;
+
+    // Onset: the first trendless window of the bed height
+    if (onset_ < 0 && testOnset(t_.size() - 1) && !replay)
+    {
+        Log << type() << ' ' << name() << ": pseudo-steady from t = "
+            << onset_ << " s (bed height without trend over "
+            << trendWindow_ << " s)" << endl;
+    }
+
+    // Convergence, tested every 50 samples: every standard error below its
+    // tolerance, and batches of at least 5 correlation times (on AR(1)
+    // series the 95 % interval then covers the mean in 94 % of seeds)
+    if
+    (
+        onset_ >= 0 && !stopping_ && t - onset_ >= minAverage_*(1 - 1e-9)
+     && t_.size() % 50 == 0
+    )
+    {
+        const std::size_t i0 = ss::indexAt(t_, onset_);
+
+        // A slow drift passes the onset test window by window: the whole
+        // averaging window must be trendless too, else the onset moves on
+        const scalar tolH =
+            (epsH < 1 && H > 0) ? tolPorosity_*H/(1 - epsH) : GREAT;
+        if (!ss::trendless(t_, H_, i0, batches_, ss::t975(batches_ - 2), tolH))
+        {
+            if (!replay) Log << type() << ' ' << name() << ": the bed height drifts over"
+                << " [" << onset_ << ", " << t << "] s; the averaging"
+                << " restarts at the next window without trend" << endl;
+            onset_ = -1;
+            status_ = "not steady";
+            return;
+        }
+        if (replay)
+        {
+            return;
+        }
+
+        const ss::estimate eS = ss::batchMeans(epsSlope_, i0, batches_);
+        const ss::estimate eH = ss::batchMeans(epsHeight_, i0, batches_);
+        const ss::estimate eP = ss::batchMeans(dP_, i0, batches_);
+        const std::size_t m = eS.batchSize;
+        bool longBatches = true;
+        for (const std::vector<double>* x : {&H_, &epsSlope_, &dP_})
+        {
+            const ss::correlation c = ss::integratedTime(*x, i0, m);
+            longBatches = longBatches && c.found && 5*c.tau <= m;
+        }
+        if
+        (
+            longBatches
+         && eS.se <= tolPorosity_
+         && eH.se <= tolPorosity_
+         && eP.se <= tolPressureDrop_*std::abs(eP.mean)
+        )
+        {
+            status_ = "converged";
+            if (stopAtConvergence_)
+            {
+                stopping_ = true;
+                if (log)
+                {
+                    Info<< type() << ' ' << name() << ": converged at t = "
+                        << t << " s; ";
+                    logState(Info);
+                    Info<< "    stopping the run (stopAtConvergence):"
+                        << " one more step, then a final write" << endl;
+                }
+                // One more coupling step, written by the solver (fields and
+                // particles together), then the loop ends
+                Time& runTime = const_cast<Time&>(time_);
+                runTime.setEndTime(t + 1.5*runTime.deltaTValue());
+                runTime.writeOnce();
+            }
+        }
+    }
+}
+
+
+bool Foam::functionObjects::bedStatistics::execute()
+{
+    if (!mesh_.foundObject<lsfb::demCouplingRef>("demCoupling"))
+    {
+        FatalErrorInFunction
+            << "bedStatistics '" << name() << "' needs the particles of"
+            << " lsfbDemFoam (no demCoupling in the mesh registry)"
+            << exit(FatalError);
+    }
+    if (!geometryDone_)
+    {
+        buildGeometry();
+    }
+    const lsfb::demCoupling& c =
+        mesh_.lookupObject<lsfb::demCouplingRef>("demCoupling").coupling();
+    const lsfb::demCloud& cloud = c.cloud();
+
+    // Particles: mass, solid volume, bed top
+    const scalar M = cloud.totalMass();
+    const scalar Vs = cloud.totalVolume();
+    if (!(M > 0) || !(Vs > 0))
+    {
+        return true;
+    }
+    const scalar rhoP = M/Vs;
+    const scalar rhoF = c.rho();
+    const scalar g = mag(c.g());
+    const scalar H = cloud.bedTop(percentile_) - floor_;
+
+    // Pressure on the slices
+    const volScalarField& p = mesh_.lookupObject<volScalarField>(pName_);
+    const scalar pScale =
+        (p.dimensions() == dimPressure/dimDensity) ? rhoF : 1;
+    scalarField pz(nSlices_, Zero);
+    const scalarField& V = mesh_.V();
+    forAll(p, i)
+    {
+        const label s = sliceOfCell_[i];
+        if (s >= 0)
+        {
+            pz[s] += V[i]*p[i];
+        }
+    }
+    Pstream::listCombineGather(pz, plusEqOp<scalar>());
+    Pstream::listCombineScatter(pz);
+    forAll(pz, s)
+    {
+        pz[s] = sliceV_[s] > 0 ? pScale*pz[s]/sliceV_[s] : 0;
+    }
+
+    const scalar dP35 = M*(rhoP - rhoF)*g/(rhoP*area_);
+    const scalar dP = pz[0] - pz[nSlices_ - 1];
+    const scalar epsH = H > 0 ? 1 - M/(rhoP*area_*H) : std::nan("");
+
+    // eq. (37): slope of the slices above the floor until p has fallen by
+    // 0.9 of the eq. 35 drop (at least 3 slices)
+    label k = 0;
+    while
+    (
+        firstSlice_ + k < nSlices_
+     && pz[0] - pz[firstSlice_ + k] <= 0.9*dP35
+    )
+    {
+        ++k;
+    }
+    k = min(max(k, label(3)), nSlices_ - firstSlice_);
+    scalar zm = 0, pm = 0;
+    for (label j = 0; j < k; ++j)
+    {
+        zm += sliceZ_[firstSlice_ + j];
+        pm += pz[firstSlice_ + j];
+    }
+    zm /= k;
+    pm /= k;
+    scalar Szz = 0, Szp = 0;
+    for (label j = 0; j < k; ++j)
+    {
+        const scalar dzj = sliceZ_[firstSlice_ + j] - zm;
+        Szz += dzj*dzj;
+        Szp += dzj*(pz[firstSlice_ + j] - pm);
+    }
+    const scalar slope = Szz > 0 ? -Szp/Szz : 0;
+    const scalar epsSlope = 1 - slope/((rhoP - rhoF)*g);
+
+    const scalar t = time_.value();
+    t_.push_back(t);
+    H_.push_back(H);
+    epsHeight_.push_back(epsH);
+    epsSlope_.push_back(epsSlope);
+    dP_.push_back(dP);
+    dP35_.push_back(dP35);
+
+    if (Pstream::master())
+    {
+        bedFile_()
+            << t << ' ' << H << ' ' << epsH << ' ' << epsSlope << ' '
+            << dP << ' ' << dP35 << endl;
+    }
+
+    update(false);
+    return true;
+}
+
+
+void Foam::functionObjects::bedStatistics::logState(Ostream& os) const
+{
+    namespace ss = lsfb::steadyState;
+    if (onset_ < 0)
+    {
+        os  << "not steady yet (bed height still has a trend over "
+            << trendWindow_ << " s)" << nl;
+        return;
+    }
+    const std::size_t i0 = ss::indexAt(t_, onset_);
+    const ss::estimate eS = ss::batchMeans(epsSlope_, i0, batches_);
+    const ss::estimate eH = ss::batchMeans(epsHeight_, i0, batches_);
+    const ss::estimate eP = ss::batchMeans(dP_, i0, batches_);
+    os  << "averaged over [" << onset_ << ", " << t_.back() << "] s:" << nl
+        << "    eps eq. 37 " << eS.mean << " +- " << eS.se
+        << ", eps eq. 36 " << eH.mean << " +- " << eH.se
+        << ", dP " << eP.mean << " +- " << eP.se << " Pa (eq. 35 "
+        << dP35_.back() << " Pa)" << nl;
+}
+
+
+void Foam::functionObjects::bedStatistics::writeSteady() const
+{
+    if (!Pstream::master() || !geometryDone_ || t_.empty())
+    {
+        return;
+    }
+    namespace ss = lsfb::steadyState;
+
+    OFstream os(outputDir()/"steady.dat");
+    os  << "# bedStatistics '" << name() << "': the pseudo-steady answer"
+        << nl
+        << "# onset: start of the first window of " << trendWindow_
+        << " s with no trend of the bed height (|b W| <= max(t SE(b) W,"
+        << " tol_H), t = t(0.975, B - 2), tol_H = tol_eps H/(1 - eps));"
+        << nl
+        << "# means from the onset on; standard errors by " << batches_
+        << " batch means; halfWidth95 = t(0.975, B-1) SE" << nl
+        << "status      " << status_ << nl
+        << "onset       " << onset_ << nl
+        << "tEnd        " << t_.back() << nl
+        << "tolerances  porosity " << tolPorosity_ << " pressureDrop "
+        << tolPressureDrop_ << nl;
+    if (onset_ < 0)
+    {
+        return;
+    }
+    const std::size_t i0 = ss::indexAt(t_, onset_);
+    os  << "window      " << t_[i0] << ' ' << t_.back() << nl
+        << "# the window is trendless as a whole too, else the onset moves"
+        << nl
+        << "# quantity mean se halfWidth95 lag1(batch means) samples"
+        << " batchSize tauInt(s; batches trusted when >= 5 tauInt)" << nl;
+    const double dt = time_.deltaTValue();
+    auto row = [&](const char* key, const std::vector<double>& x)
+    {
+        const ss::estimate e = ss::batchMeans(x, i0, batches_);
+        const ss::correlation c =
+            ss::integratedTime(x, i0, std::max<std::size_t>(e.batchSize, 1));
+        os  << key << ' ' << e.mean << ' ' << e.se << ' ' << e.halfWidth95
+            << ' ' << e.lag1 << ' ' << label(e.samples) << ' '
+            << label(e.batchSize) << ' ' << c.tau*dt << nl;
+    };
+    row("bedHeight", H_);
+    row("epsHeight", epsHeight_);
+    row("epsSlope", epsSlope_);
+    row("dP", dP_);
+    os  << "dPeq35 " << dP35_.back() << nl;
+}
+
+
+bool Foam::functionObjects::bedStatistics::write()
+{
+    writeSteady();
+    return true;
+}
+
+
+bool Foam::functionObjects::bedStatistics::end()
+{
+    writeSteady();
+    if (log && !ended_)
+    {
+        Info<< type() << ' ' << name() << ": end of run at t = "
+            << (t_.empty() ? time_.value() : t_.back()) << " s: "
+            << status_;
+        if (status_ != "converged")
+        {
+            Info<< " (the end time came first)";
+        }
+        Info<< "; ";
+        logState(Info);
+        Info<< endl;
+    }
+    ended_ = true;
+    return true;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,163 @@
+/*---------------------------------------------------------------------------*\
+    lsfbDemFoam: unresolved CFD-DEM for liquid-solid fluidized beds
+-------------------------------------------------------------------------------
+Class
+    Foam::functionObjects::bedStatistics
+
+Description
+    A run that knows when it is done: every coupling step it records the
+    bed's measures as Ferreira et al. (2023) post-processed their runs,
+
+      - bed height H_b: the given percentile of the particles' top heights
+        z + r above the floor (the floating wall),
+      - porosity from the bed height, eq. (36): eps = 1 - M/(rho_p A H_b),
+      - porosity from the pressure slope, eq. (37): p averaged on slices of
+        dz from the floor up, the slope of the linear part (slices until p
+        has fallen by 0.9 of the eq. 35 drop), eps = 1 - slope/((rho_p -
+        rho_f) g),
+      - the total pressure drop (slice below the floor minus the top slice)
+        and eq. (35), M (rho_p - rho_f) g/(rho_p A);
+
+    detects pseudo-steady state (the bed height has no trend over a sliding
+    window W: steadyStateStatistics.H states the test; the tolerance is the
+    height change that moves eq. 36 by the porosity tolerance), then
+    averages from its onset with standard errors by batch means (B batches;
+    the averaging window must stay trendless as a whole, else the onset
+    moves on), and stops the run (writing a last time) once every standard
+    error is below its tolerance after a minimum averaging window and the
+    batches are at least 5 integrated autocorrelation times long (Sokal's
+    estimate of bed height, eq. 37 porosity and pressure drop).  endTime
+    still bounds it.  A restarted run continues the series of the earlier
+    output folders (every postProcessing/<name>/<time>/bed.dat, up to its
+    start time).
+
+    Writes postProcessing/<name>/<startTime>/bed.dat (the time series) and
+    steady.dat (the answer: means, standard errors, 95 % half-widths, the
+    window, the onset and the status: converged, not converged or not
+    steady).  The same measures as bin/lsfbBedAnalysis (which reads the
+    written fields afterwards).
+
+    In system/controlDict:
+
+        functions
+        {
+            bedStatistics
+            {
+                type            bedStatistics;
+                libs            (demCoupling);
+                floor           0.1;    // default: the cloud's bed base
+                sliceThickness  0.01;   // eq. 37 slices [m]
+                percentile      99;     // bed top [%]
+                trendWindow     2;      // W [s]
+                minAverage      2;      // shortest averaging window [s]
+                batches         10;     // batch means
+                tolerances
+                {
+                    porosity        0.003;  // SE of eqs. 36 and 37
+                    pressureDrop    0.005;  // SE(dP)/dP
+                }
+                stopAtConvergence true;
+                p               p;      // kinematic or in Pa
+            }
+        }
+
+SourceFiles
+    bedStatistics.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_bedStatistics_H
+#define functionObjects_bedStatistics_H
+
+#include "fvMeshFunctionObject.H"
+#include "OFstream.H"
+#include "steadyStateStatistics.H"
+
+#include <vector>
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+class bedStatistics
+:
+    public fvMeshFunctionObject
+{
+    // Settings
+
+        scalar floor_;
+        scalar dz_;
+        scalar percentile_;
+        scalar trendWindow_;
+        scalar minAverage_;
+        label batches_;
+        scalar tolPorosity_;
+        scalar tolPressureDrop_;
+        bool stopAtConvergence_;
+        word pName_;
+
+
+    // Geometry (built on the first execution)
+
+        bool geometryDone_;
+        scalar area_;
+        label nSlices_;
+        label firstSlice_;
+        labelList sliceOfCell_;
+        scalarField sliceV_;
+        scalarField sliceZ_;
+
+
+    // Series
+
+        std::vector<double> t_, H_, epsHeight_, epsSlope_, dP_, dP35_;
+        scalar onset_;
+        word status_;
+        bool stopping_;
+        bool ended_;
+
+        autoPtr<OFstream> bedFile_;
+
+
+    // Private Member Functions
+
+        void buildGeometry();
+
+        //- Is the window ending at sample j trendless? (sets the onset)
+        bool testOnset(const std::size_t j);
+
+        //- Onset, drift and convergence after the newest sample (replay:
+        //  rebuilding a restarted run's state, silent, never stops)
+        void update(const bool replay);
+
+        //- Load the series of the run this one continues (restart)
+        void readPrevious();
+        fileName outputDir() const;
+        void writeSteady() const;
+        void logState(Ostream& os) const;
+
+public:
+
+    //- Runtime type information
+    TypeName("bedStatistics");
+
+    bedStatistics
+    (
+        const word& name,
+        const Time& runTime,
+        const dictionary& dict
+    );
+
+    virtual ~bedStatistics() = default;
+
+    virtual bool read(const dictionary& dict);
+    virtual bool execute();
+    virtual bool write();
+    virtual bool end();
+};
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,285 @@
+/*---------------------------------------------------------------------------*\
+    lsfbDemFoam: unresolved CFD-DEM for liquid-solid fluidized beds
+-------------------------------------------------------------------------------
+Description
+    Statistics of a time series from a pseudo-steady run, with no OpenFOAM
+    types (the bedStatistics function object and its test both use it):
+
+    - batchMeans: the mean of samples [from, n) and its standard error by
+      non-overlapping batch means (Law and Kelton, Simulation Modeling and
+      Analysis, ch. 9.5): the samples are cut into B equal batches (the
+      oldest remainder is left out), the batch means are treated as B
+      independent samples, SE = sd(batch means)/sqrt(B), and the 95 %
+      interval is mean +- t(0.975, B - 1) SE.  Valid while a batch is much
+      longer than the series' correlation time; the lag-1 correlation of
+      the batch means is returned to show it (near 0 when valid).
+
+    - trend: least-squares slope of x(t) over samples [from, n) and its
+      standard error for correlated residuals, SE(b)^2 = s_LR^2 / S_tt,
+      with S_tt = sum (t - tmean)^2 and the long-run variance s_LR^2 (the
+      variance of the residuals times their integrated correlation time)
+      estimated as m var(batch means of the residuals), m the batch size.
+
+    - integratedTime: the integrated autocorrelation time tau_int = 1/2 +
+      sum_k rho_k (in samples; var(mean) = 2 tau_int var(x)/n), summed up
+      to Sokal's self-consistent window, the first M with M >= c tau(M)
+      (c = 5; Sokal, Monte Carlo methods in statistical mechanics, 1997).
+      The batch means are trusted when a batch holds at least 10 tau_int.
+
+    - onset of pseudo-steady state (the test the bedStatistics monitor
+      states): at time t the window [t - W, t] is trendless when
+          |b| W <= max(z SE(b) W, tol),
+      i.e. the change of x across the window is not significant (z =
+      t(0.975, B - 2): the long-run variance has ~B - 2 degrees of freedom;
+      on AR(1) series the test passes ~92 % of trendless windows) or is
+      below the given tolerance; the onset is the start t - W of the first
+      trendless window.  For a ramp that ends at T_r the first trendless
+      window starts near T_r (a little before: the tolerance admits the
+      ramp's last part).
+
+SourceFiles
+    (header only)
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef lsfb_steadyStateStatistics_H
+#define lsfb_steadyStateStatistics_H
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace Foam
+{
+namespace lsfb
+{
+namespace steadyState
+{
+
+//- Student's t quantile t(0.975, dof), dof >= 1
+inline double t975(const int dof)
+{
+    static const double tab[] =
+    {
+        12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262,
+        2.228, 2.201, 2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101,
+        2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052,
+        2.048, 2.045, 2.042
+    };
+    if (dof < 1) return HUGE_VAL;
+    if (dof <= 30) return tab[dof - 1];
+    return 1.960 + 2.4/dof;     // within 0.002 above 30 dof
+}
+
+
+struct estimate
+{
+    double mean = 0;
+    double se = HUGE_VAL;           // standard error of the mean
+    double halfWidth95 = HUGE_VAL;  // t(0.975, B-1) se
+    double lag1 = 0;                // lag-1 correlation of the batch means
+    std::size_t samples = 0;        // samples used (B m)
+    std::size_t batchSize = 0;      // m
+    int batches = 0;                // B
+};
+
+
+//- Mean and standard error of x[from, n) by B batch means
+inline estimate batchMeans
+(
+    const std::vector<double>& x,
+    const std::size_t from,
+    const int B
+)
+{
+    estimate e;
+    const std::size_t n = x.size() > from ? x.size() - from : 0;
+    if (B < 2 || n < std::size_t(2*B))
+    {
+        return e;
+    }
+    const std::size_t m = n/B;
+    const std::size_t start = x.size() - m*B;   // drop the oldest remainder
+
+    std::vector<double> bm(B, 0.0);
+    for (int b = 0; b < B; ++b)
+    {
+        double s = 0;
+        for (std::size_t i = 0; i < m; ++i)
+        {
+            s += x[start + b*m + i];
+        }
+        bm[b] = s/m;
+    }
+    double mean = 0;
+    for (const double v : bm) mean += v;
+    mean /= B;
+    double var = 0, c1 = 0;
+    for (int b = 0; b < B; ++b)
+    {
+        var += (bm[b] - mean)*(bm[b] - mean);
+        if (b > 0) c1 += (bm[b] - mean)*(bm[b - 1] - mean);
+    }
+    e.mean = mean;
+    e.se = std::sqrt(var/(B - 1)/B);
+    e.halfWidth95 = t975(B - 1)*e.se;
+    e.lag1 = var > 0 ? c1/var : 0;
+    e.samples = m*B;
+    e.batchSize = m;
+    e.batches = B;
+    return e;
+}
+
+
+struct slope
+{
+    double b = 0;               // dx/dt
+    double se = HUGE_VAL;       // its standard error (correlated residuals)
+    std::size_t samples = 0;
+};
+
+
+//- Least-squares slope of x(t) over [from, n), SE with B residual batches
+inline slope trend
+(
+    const std::vector<double>& t,
+    const std::vector<double>& x,
+    const std::size_t from,
+    const int B
+)
+{
+    slope s;
+    const std::size_t n = x.size() > from ? x.size() - from : 0;
+    if (n < std::size_t(std::max(2*B, 3)))
+    {
+        return s;
+    }
+    double tm = 0, xm = 0;
+    for (std::size_t i = from; i < x.size(); ++i)
+    {
+        tm += t[i];
+        xm += x[i];
+    }
+    tm /= n;
+    xm /= n;
+    double Stt = 0, Stx = 0;
+    for (std::size_t i = from; i < x.size(); ++i)
+    {
+        Stt += (t[i] - tm)*(t[i] - tm);
+        Stx += (t[i] - tm)*(x[i] - xm);
+    }
+    if (Stt <= 0)
+    {
+        return s;
+    }
+    s.b = Stx/Stt;
+    s.samples = n;
+
+    std::vector<double> res(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        res[i] = x[from + i] - (xm + s.b*(t[from + i] - tm));
+    }
+    const estimate r = batchMeans(res, 0, B);
+    // long-run variance of the residuals: m var(batch means)
+    const double sLR2 = double(r.batchSize)*r.se*r.se*r.batches;
+    s.se = std::sqrt(sLR2/Stt);
+    return s;
+}
+
+
+struct correlation
+{
+    double tau = HUGE_VAL;      // integrated autocorrelation time [samples]
+    bool found = false;         // window M >= c tau(M) reached within maxLag
+};
+
+
+//- Integrated autocorrelation time of x[from, n), lags up to maxLag
+inline correlation integratedTime
+(
+    const std::vector<double>& x,
+    const std::size_t from,
+    const std::size_t maxLag,
+    const double c = 5
+)
+{
+    correlation r;
+    const std::size_t n = x.size() > from ? x.size() - from : 0;
+    if (n < 4)
+    {
+        return r;
+    }
+    double mean = 0;
+    for (std::size_t i = from; i < x.size(); ++i) mean += x[i];
+    mean /= n;
+    double c0 = 0;
+    for (std::size_t i = from; i < x.size(); ++i)
+    {
+        c0 += (x[i] - mean)*(x[i] - mean);
+    }
+    if (c0 <= 0)
+    {
+        r.tau = 0.5;
+        r.found = true;
+        return r;
+    }
+    double tau = 0.5;
+    const std::size_t L = std::min(maxLag, n - 1);
+    for (std::size_t k = 1; k <= L; ++k)
+    {
+        double ck = 0;
+        for (std::size_t i = from; i + k < x.size(); ++i)
+        {
+            ck += (x[i] - mean)*(x[i + k] - mean);
+        }
+        tau += ck/c0;
+        if (double(k) >= c*tau)
+        {
+            r.tau = std::max(tau, 0.5);
+            r.found = true;
+            return r;
+        }
+    }
+    r.tau = std::max(tau, 0.5);
+    return r;
+}
+
+
+//- Is x trendless over samples [from, n) (a window of length W)?
+inline bool trendless
+(
+    const std::vector<double>& t,
+    const std::vector<double>& x,
+    const std::size_t from,
+    const int B,
+    const double z,
+    const double tol
+)
+{
+    const slope s = trend(t, x, from, B);
+    if (s.samples == 0)
+    {
+        return false;
+    }
+    const double W = t.back() - t[from];
+    return std::abs(s.b)*W <= std::max(z*s.se*W, tol);
+}
+
+
+//- First sample index at or after time t0 (t sorted)
+inline std::size_t indexAt(const std::vector<double>& t, const double t0)
+{
+    return std::size_t
+    (
+        std::lower_bound(t.begin(), t.end(), t0) - t.begin()
+    );
+}
+
+
+} // End namespace steadyState
+} // End namespace lsfb
+} // End namespace Foam
+
+#endif
