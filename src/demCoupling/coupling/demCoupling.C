@@ -127,8 +127,8 @@ bool Foam::lsfb::demCoupling::checkInput(const dictionary& dict)
     (
         vd,
         {
-            "model", "wallExclusion", "smoothing", "sourceSmoothing",
-            "smoothSources", "bounded", "minimum", "maximum"
+            "model", "smoothing", "sourceSmoothing", "smoothSources",
+            "bounded", "minimum", "maximum"
         }
     );
     for (const word s : {"smoothing", "sourceSmoothing"})
@@ -747,9 +747,6 @@ void Foam::lsfb::demCoupling::report(Ostream& os) const
         << "    d(eps)/dt in continuity: "
         << (ddtVoidFraction_ ? "on" : "off") << nl
         << "    void fraction: " << voidFractionModel_->type()
-        << (dict_.subDict("voidFraction")
-               .getOrDefault<bool>("wallExclusion", false)
-            ? " (wallExclusion: over the volume the centres reach)" : "")
         << ", smoothing: ";
     smoothing_->writeCoeffs(os);
     os  << nl << "    fluid velocity, void fraction, vorticity at the particle: "
