@@ -106,42 +106,47 @@ def cases():
     for grad, dp, rhop, e in ELASTIC:
         yield ("bedElasticity", "-", grad, dp, rhop, e)
 
-if sys.argv[1] == "points":
-    for c in cases():
-        if c[0] == "drag":
-            print(f"drag {c[1]} {c[2]!r} {c[3]!r} {d!r} {rho!r} {mu!r}")
-        elif c[0] == "liftReaction":
-            print(f"liftReaction SaffmanMei {'' if c[2] is None else repr(c[2])}")
-        elif c[0] == "bedElasticity":
-            print("bedElasticity - " + " ".join(repr(x) for x in c[2])
-                  + f" {c[3]!r} {c[4]!r} {rho!r} 9.81")
-        else:
-            print("lift SaffmanMei " + " ".join(repr(x) for x in c[2] + c[3])
-                  + f" {c[4]!r} {d!r} {rho!r} {mu!r}")
-    sys.exit(0)
+def main():
+    if sys.argv[1] == "points":
+        for c in cases():
+            if c[0] == "drag":
+                print(f"drag {c[1]} {c[2]!r} {c[3]!r} {d!r} {rho!r} {mu!r}")
+            elif c[0] == "liftReaction":
+                print(f"liftReaction SaffmanMei {'' if c[2] is None else repr(c[2])}")
+            elif c[0] == "bedElasticity":
+                print("bedElasticity - " + " ".join(repr(x) for x in c[2])
+                      + f" {c[3]!r} {c[4]!r} {rho!r} 9.81")
+            else:
+                print("lift SaffmanMei " + " ".join(repr(x) for x in c[2] + c[3])
+                      + f" {c[4]!r} {d!r} {rho!r} {mu!r}")
+        sys.exit(0)
 
-lines = open(sys.argv[2]).read().split("\n")
-worst = {}
-nbad = 0
-for c, line in zip(cases(), lines):
-    got = [float(x) for x in line.split()]
-    if c[0] == "drag":
-        ref = [beta(c[1], c[2], c[3])]
-    elif c[0] == "liftReaction":
-        ref = [1.0 if c[2] is None else c[2]]
-    elif c[0] == "bedElasticity":
-        ref = list(bed_elasticity(c[2], c[3], c[4], c[5]))
-    else:
-        ref = list(saffman_mei(c[2], c[3], c[4]))
-    scale = max(abs(x) for x in ref) or 1.0
-    err = max(abs(g - r) for g, r in zip(got, ref))/scale
-    key = {"liftReaction": "SaffmanMei reactionFactor", "bedElasticity": "bedElasticity"}.get(c[0], c[1])
-    worst[key] = max(worst.get(key, 0.0), err)
-    if err > 1e-10:
-        nbad += 1
-        print(f"FAIL {c}: measured {got} expected {ref} rel err {err:.3e}")
-n = sum(1 for _ in cases())
-for law, e in worst.items():
-    print(f"{law:16s} max relative error {e:.2e} over its points (tolerance 1e-10)")
-print(f"{n} points, {nbad} failures")
-sys.exit(1 if nbad or len(lines) < n else 0)
+    lines = open(sys.argv[2]).read().split("\n")
+    worst = {}
+    nbad = 0
+    for c, line in zip(cases(), lines):
+        got = [float(x) for x in line.split()]
+        if c[0] == "drag":
+            ref = [beta(c[1], c[2], c[3])]
+        elif c[0] == "liftReaction":
+            ref = [1.0 if c[2] is None else c[2]]
+        elif c[0] == "bedElasticity":
+            ref = list(bed_elasticity(c[2], c[3], c[4], c[5]))
+        else:
+            ref = list(saffman_mei(c[2], c[3], c[4]))
+        scale = max(abs(x) for x in ref) or 1.0
+        err = max(abs(g - r) for g, r in zip(got, ref))/scale
+        key = {"liftReaction": "SaffmanMei reactionFactor", "bedElasticity": "bedElasticity"}.get(c[0], c[1])
+        worst[key] = max(worst.get(key, 0.0), err)
+        if err > 1e-10:
+            nbad += 1
+            print(f"FAIL {c}: measured {got} expected {ref} rel err {err:.3e}")
+    n = sum(1 for _ in cases())
+    for law, e in worst.items():
+        print(f"{law:16s} max relative error {e:.2e} over its points (tolerance 1e-10)")
+    print(f"{n} points, {nbad} failures")
+    sys.exit(1 if nbad or len(lines) < n else 0)
+
+
+if __name__ == "__main__":
+    main()

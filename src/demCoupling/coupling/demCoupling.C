@@ -12,6 +12,8 @@
 #include "mathematicalConstants.H"
 #include "interpolationCellPoint.H"
 #include "cellPointWeight.H"
+#include "IOField.H"
+#include "cloud.H"
 
 #include <chrono>
 
@@ -574,6 +576,8 @@ void Foam::lsfb::demCoupling::evolve
     SpAll_.setSize(n);
     UfAtForce_.setSize(n);
     UcellAtForce_.setSize(n);
+    ReAtForce_.setSize(n);
+    epsAtForce_.setSize(n);
     forceCell_ = cells;
 
     const scalarField& epsI = eps_.primitiveField();
@@ -652,6 +656,8 @@ void Foam::lsfb::demCoupling::evolve
         SpAll_[i] = total.Sp;
         UfAtForce_[i] = ps.Uf;
         UcellAtForce_[i] = UI[ps.celli];
+        ReAtForce_[i] = ps.Re;
+        epsAtForce_[i] = ps.eps;
     }
 
     const auto t1 = clock::now();
@@ -806,6 +812,36 @@ void Foam::lsfb::demCoupling::report(Ostream& os) const
 void Foam::lsfb::demCoupling::write() const
 {
     cloud_.write();
+
+    // The states the forces saw, in the cloud's (current slot) order: the
+    // last coupling step's Re_p (eq. 23) and eps at each particle
+    const label n = cloud_.size();
+    if (ReAtForce_.size() != n)
+    {
+        return;     // no coupling step yet
+    }
+    const labelList& oldSlot = cloud_.oldSlot();
+    const fileName local(cloud::prefix/"demCloud");
+    auto field = [&](const word& name)
+    {
+        return IOobject
+        (
+            name, mesh_.time().timeName(), local, mesh_,
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        );
+    };
+    IOField<scalar> Re(field("Re"), n);
+    IOField<scalar> epsP(field("epsAtParticle"), n);
+    for (label i = 0; i < n; ++i)
+    {
+        const label j = oldSlot.size() == n ? oldSlot[i] : i;
+        Re[i] = ReAtForce_[j];
+        epsP[i] = epsAtForce_[j];
+    }
+    Re.note() = "Re_p = eps rho_f |u - v| d/mu at the last force evaluation";
+    epsP.note() = "void fraction at the particle at the last force evaluation";
+    Re.write();
+    epsP.write();
 }
 
 

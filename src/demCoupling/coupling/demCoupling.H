@@ -191,6 +191,11 @@ class demCoupling
         List<scalar> SpAll_;
         List<vector> UfAtForce_;
         List<vector> UcellAtForce_;
+
+        //- Re_p (eq. 23) and eps at each particle when its forces were
+        //  evaluated (written with the particles: the drag maps' states)
+        List<scalar> ReAtForce_;
+        List<scalar> epsAtForce_;
         labelList forceCell_;
 
         //- Wall time of the last step [s]

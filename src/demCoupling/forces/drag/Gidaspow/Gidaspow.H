@@ -22,7 +22,7 @@ Description
                 that branch without eps^-1.65, which would make the law
                 jump by eps^2.65 = 0.55 at eps = 0.8 and fit none of the
                 paper's numbers).  Evidence: the paper's section 5.4 reports
-                mean C_D^Gidaspow/C_D^Rong of 1.7 (alumina) and 1.9
+                mean C_D^Gidaspow/C_D^Rong of 1.9 (alumina) and 1.7
                 (alginate) over its (Re_p/eps, eps) maps; over eps 0.4-1 at
                 the beds' Re_p this form gives 1.95 and 1.74, the textbook
                 form 1.25 and 1.11.  The 1/eps also is how the paper's code
