@@ -6,8 +6,8 @@
 //   - the 95 % interval of the mean must cover mu in ~95 % of seeds;
 //   - a trendless series must show |b| <= t(0.975, B - 2) SE(b) in ~95 %
 //     of seeds (B batches, less one degree of freedom for the fit);
-//   - after a linear ramp that ends at T_r the first trendless window
-//     must start near T_r.
+//   - after a linear ramp that ends at T_r (or a jump at T_r) the MSER
+//     truncation must lie near T_r, and the rest must be trendless.
 #include "steadyStateStatistics.H"
 
 #include <cmath>
@@ -93,35 +93,52 @@ int main()
         check(f > 0.91 && f < 0.985, "trendless AR(1): fraction with |b| <= t(0.975, 8) SE(b)", f, 0.91, 0.985);
     }
 
-    // 4. Onset of a ramp's end: H falls linearly 0.36 -> 0.33 m over
-    //    [0, 3] s, then AR(1) noise (sd 1 mm, tau 0.05 s); dt 1e-3 s;
-    //    window W = 1 s; tolerance 2 mm per window (eq. 36's 0.003 in eps)
+    // 4. Onset (MSER on batch means of 50 samples, as the monitor): a bed
+    //    height that falls linearly 0.36 -> 0.33 m over [0, 3] s, then AR(1)
+    //    noise (sd 1 mm, tau 0.05 s), 8 s at dt 1e-3 s; and one that jumps
+    //    at 0.3 s (a packed bed expanding) and then stays: the onset must be
+    //    the ramp's end or the jump, and the rest trendless
+    for (const int kind : {0, 1})
     {
-        std::mt19937_64 rng(4);
-        const double Tr = 3.0, W = 1.0, dt = 1e-3, tol = 2e-3;
-        double worst = 0, sum = 0;
+        std::mt19937_64 rng(4 + kind);
+        const double Tr = kind == 0 ? 3.0 : 0.3, dt = 1e-3, tol = 2e-3;
+        double earliest = 1e9, latest = -1e9, sum = 0;
+        int trendlessAfter = 0;
         const int seeds = 20;
         for (int k = 0; k < seeds; ++k)
         {
             const auto noise = ar1(rng, 8000, 0.0, 0.98, 1e-3);
             std::vector<double> t, H;
-            double onset = -1;
-            for (std::size_t i = 0; i < noise.size() && onset < 0; ++i)
+            for (std::size_t i = 0; i < noise.size(); ++i)
             {
                 const double ti = dt*(i + 1);
+                const double h = kind == 0
+                    ? (ti < Tr ? 0.36 - 0.01*ti : 0.33)
+                    : (ti < Tr ? 0.118 : 0.14);
                 t.push_back(ti);
-                H.push_back((ti < Tr ? 0.36 - 0.01*ti : 0.33) + noise[i]);
-                if (ti - t.front() >= W && i % 10 == 0)
-                {
-                    const std::size_t i0 = ss::indexAt(t, ti - W);
-                    if (ss::trendless(t, H, i0, 10, ss::t975(8), tol)) onset = t[i0];
-                }
+                H.push_back(h + noise[i]);
             }
+            const std::size_t i0 = ss::mserTruncation(H, 50);
+            const double onset = i0 < t.size() ? t[i0] : 1e9;
             sum += onset;
-            worst = std::max(worst, std::abs(onset - Tr));
+            earliest = std::min(earliest, onset - Tr);
+            latest = std::max(latest, onset - Tr);
+            if (ss::trendless(t, H, i0, 10, ss::t975(8), tol)) ++trendlessAfter;
         }
-        check(worst <= 0.5*W, "onset after a ramp ending at 3 s: worst |onset - 3| [s]", worst, 0.0, 0.5*W);
-        std::printf("    mean onset %.3f s over %d seeds\n", sum/seeds, seeds);
+        // never well before the transient's end (0.3 s before the ramp's end
+        // it is within 3 mm, three noise sd, of its final value); late at a
+        // noise excursion (MSER then drops data: no bias); on average at
+        // the end
+        const char* what = kind == 0 ? "ramp ending at 3 s" : "jump at 0.3 s";
+        char buf[3][120];
+        std::snprintf(buf[0], 120, "MSER onset, %s: earliest onset - T_r [s]", what);
+        std::snprintf(buf[1], 120, "MSER onset, %s: latest onset - T_r [s]", what);
+        std::snprintf(buf[2], 120, "MSER onset, %s: mean onset - T_r [s]", what);
+        check(earliest >= -0.3, buf[0], earliest, -0.3, 1.5);
+        check(latest <= 1.5, buf[1], latest, -0.3, 1.5);
+        check(std::abs(sum/seeds - Tr) <= 0.2, buf[2], sum/seeds - Tr, -0.2, 0.2);
+        check(trendlessAfter == seeds, "  ... and the window from it is trendless (seeds)",
+              trendlessAfter, seeds, seeds);
     }
 
     std::printf("%s\n", failures ? "steadyStateSeries: FAILED" : "steadyStateSeries: all passed");

@@ -16,8 +16,8 @@
  *   --n N      particles per bed (default: the paper's count; smaller = a short version in the
  *              same D = 0.10 m column)
  *   The packed bed is cached in WORKDIR as a libdem restart (packing a full bed takes minutes);
- *   LIGGGHTS reads the same bed as a data file and runs common.in from
- *   shared/bench/liggghts (the contact law and walls of the bench inputs).
+ *   LIGGGHTS reads the same bed as a data file and runs src/dem/bench/liggghts/common.in
+ *   (the project's LIGGGHTS input: the same contact law, materials and walls).
  */
 #include <sched.h>
 
@@ -64,7 +64,7 @@ dem::PackSpec specFor(const Bed& b, std::size_t n) {
   s.particleDiameter = b.d;
   s.density = b.rho;
   s.count = n;
-  // the settle of shared/bench/liggghts/in.settle: dt 2.5e-5 (alumina) / 2e-5 (alginate)
+  // settling time steps: 2.5e-5 (alumina) / 2e-5 (alginate), 16 % / 27 % of the Rayleigh time
   s.timeStep = b.name == "alumina" ? 2.5e-5 : 2.0e-5;
   s.runTimeStep = 1e-5;
   s.fallTime = b.name == "alumina" ? 0.4 : 0.28;
@@ -145,7 +145,7 @@ double timeLiggghts(const dem::System& bed, const Bed& b, const std::string& dir
   std::system(("cp " + common + " " + dir + "/common.in").c_str());
   {
     std::ofstream o(dir + "/in.time");
-    o << "# timed segment on libdem's packed bed (as shared/bench/liggghts/in.run)\n"
+    o << "# timed segment on libdem's packed bed (the packed bed of libdem, timed in LIGGGHTS)\n"
          "atom_style granular\natom_modify map array\nboundary f f f\nnewton off\n"
          "communicate single vel yes\nunits si\nprocessors * * 1\nread_data data.bed\n"
          "neighbor "

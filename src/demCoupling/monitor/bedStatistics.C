@@ -39,7 +39,6 @@ Foam::functionObjects::bedStatistics::bedStatistics
     floor_(-GREAT),
     dz_(0.01),
     percentile_(99),
-    trendWindow_(2),
     minAverage_(2),
     batches_(10),
     tolPorosity_(0.003),
@@ -74,15 +73,13 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
             "timeEnd", "executeControl", "executeInterval", "writeControl",
             "writeInterval",
             // bedStatistics
-            "floor", "sliceThickness", "percentile", "trendWindow",
-            "minAverage", "batches", "tolerances", "stopAtConvergence", "p"
+            "floor", "sliceThickness", "percentile", "minAverage", "batches", "tolerances", "stopAtConvergence", "p"
         }
     );
 
     floor_ = dict.getOrDefault<scalar>("floor", -GREAT);
     dz_ = dict.getOrDefault<scalar>("sliceThickness", 0.01);
     percentile_ = dict.getOrDefault<scalar>("percentile", 99);
-    trendWindow_ = dict.getOrDefault<scalar>("trendWindow", 2);
     minAverage_ = dict.getOrDefault<scalar>("minAverage", 2);
     batches_ = dict.getOrDefault<label>("batches", 10);
     stopAtConvergence_ = dict.getOrDefault<bool>("stopAtConvergence", true);
@@ -104,7 +101,6 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
         }
     };
     positive("sliceThickness", dz_);
-    positive("trendWindow", trendWindow_);
     positive("minAverage", minAverage_);
     positive("tolerances/porosity", tolPorosity_);
     positive("tolerances/pressureDrop", tolPressureDrop_);
@@ -211,31 +207,6 @@ void Foam::functionObjects::bedStatistics::buildGeometry()
 }
 
 
-bool Foam::functionObjects::bedStatistics::testOnset(const std::size_t j)
-{
-    namespace ss = lsfb::steadyState;
-    const double t = t_[j];
-    if (t - t_.front() < trendWindow_*(1 - 1e-9))
-    {
-        return false;
-    }
-    const std::size_t i0 = ss::indexAt(t_, t - trendWindow_);
-    const std::vector<double> tw(t_.begin() + i0, t_.begin() + j + 1);
-    const std::vector<double> Hw(H_.begin() + i0, H_.begin() + j + 1);
-    // the height change that moves eq. 36 by the porosity tolerance
-    const scalar H = H_[j];
-    const scalar e = epsHeight_[j];
-    const scalar tolH = (e < 1 && H > 0) ? tolPorosity_*H/(1 - e) : GREAT;
-    if (ss::trendless(tw, Hw, 0, batches_, ss::t975(batches_ - 2), tolH))
-    {
-        onset_ = t_[i0];
-        status_ = "not converged";
-        return true;
-    }
-    return false;
-}
-
-
 void Foam::functionObjects::bedStatistics::readPrevious()
 {
     // A restarted run continues the series of the run it continues: the
@@ -314,84 +285,98 @@ void Foam::functionObjects::bedStatistics::readPrevious()
 
 void Foam::functionObjects::bedStatistics::update(const bool replay)
 {
+    // Tested every 50 samples (the batch of the onset rule)
+    const std::size_t m = 50;
+    if (t_.size() % m != 0)
+    {
+        return;
+    }
+    namespace ss = lsfb::steadyState;
     const double t = t_.back();
     const scalar H = H_.back();
     const scalar epsH = epsHeight_.back();
-    namespace ss = lsfb::steadyState;
 
-    // Onset: the first trendless window of the bed height
-    if (onset_ < 0 && testOnset(t_.size() - 1) && !replay)
-    {
-        Log << type() << ' ' << name() << ": pseudo-steady from t = "
-            << onset_ << " s (bed height without trend over "
-            << trendWindow_ << " s)" << endl;
-    }
-
-    // Convergence, tested every 50 samples: every standard error below its
-    // tolerance, and batches of at least 5 correlation times (on AR(1)
-    // series the 95 % interval then covers the mean in 94 % of seeds)
+    // Onset: the end of the transient of the bed height (MSER), provided the
+    // window from it on has no significant trend: a slow drift has none
+    const word before(status_);
+    const std::size_t i0 = ss::mserTruncation(H_, m);
+    // the height change that moves eq. 36 by the porosity tolerance
+    const scalar tolH =
+        (epsH < 1 && H > 0) ? tolPorosity_*H/(1 - epsH) : GREAT;
     if
     (
-        onset_ >= 0 && !stopping_ && t - onset_ >= minAverage_*(1 - 1e-9)
-     && t_.size() % 50 == 0
+        i0 >= t_.size()
+     || !ss::trendless
+        (
+            t_, H_, i0, batches_, ss::t975(batches_ - 2), tolH
+        )
     )
     {
-        const std::size_t i0 = ss::indexAt(t_, onset_);
+        if (onset_ >= 0 && !replay)
+        {
+            Log << type() << ' ' << name() << ": the bed height is not"
+                << " steady at t = " << t << " s (transient or drift);"
+                << " the averaging waits" << endl;
+        }
+        onset_ = -1;
+        status_ = "not steady";
+        return;
+    }
+    const scalar onsetBefore = onset_;
+    onset_ = t_[i0];
+    if (status_ == "not steady")
+    {
+        status_ = "not converged";
+    }
+    if (!replay && (onsetBefore < 0 || before == "not steady"))
+    {
+        Log << type() << ' ' << name() << ": pseudo-steady from t = "
+            << onset_ << " s (end of the bed height's transient, MSER;"
+            << " no trend since)" << endl;
+    }
+    if (replay || stopping_ || t - onset_ < minAverage_*(1 - 1e-9))
+    {
+        return;
+    }
 
-        // A slow drift passes the onset test window by window: the whole
-        // averaging window must be trendless too, else the onset moves on
-        const scalar tolH =
-            (epsH < 1 && H > 0) ? tolPorosity_*H/(1 - epsH) : GREAT;
-        if (!ss::trendless(t_, H_, i0, batches_, ss::t975(batches_ - 2), tolH))
+    // Convergence: every standard error below its tolerance, and batches
+    // of at least 5 correlation times (on AR(1) series the 95 % interval
+    // then covers the mean in ~93 % of seeds)
+    const ss::estimate eS = ss::batchMeans(epsSlope_, i0, batches_);
+    const ss::estimate eH = ss::batchMeans(epsHeight_, i0, batches_);
+    const ss::estimate eP = ss::batchMeans(dP_, i0, batches_);
+    const std::size_t mb = eS.batchSize;
+    bool longBatches = true;
+    for (const std::vector<double>* x : {&H_, &epsSlope_, &dP_})
+    {
+        const ss::correlation c = ss::integratedTime(*x, i0, mb);
+        longBatches = longBatches && c.found && 5*c.tau <= mb;
+    }
+    if
+    (
+        longBatches
+     && eS.se <= tolPorosity_
+     && eH.se <= tolPorosity_
+     && eP.se <= tolPressureDrop_*std::abs(eP.mean)
+    )
+    {
+        status_ = "converged";
+        if (stopAtConvergence_)
         {
-            if (!replay) Log << type() << ' ' << name() << ": the bed height drifts over"
-                << " [" << onset_ << ", " << t << "] s; the averaging"
-                << " restarts at the next window without trend" << endl;
-            onset_ = -1;
-            status_ = "not steady";
-            return;
-        }
-        if (replay)
-        {
-            return;
-        }
-
-        const ss::estimate eS = ss::batchMeans(epsSlope_, i0, batches_);
-        const ss::estimate eH = ss::batchMeans(epsHeight_, i0, batches_);
-        const ss::estimate eP = ss::batchMeans(dP_, i0, batches_);
-        const std::size_t m = eS.batchSize;
-        bool longBatches = true;
-        for (const std::vector<double>* x : {&H_, &epsSlope_, &dP_})
-        {
-            const ss::correlation c = ss::integratedTime(*x, i0, m);
-            longBatches = longBatches && c.found && 5*c.tau <= m;
-        }
-        if
-        (
-            longBatches
-         && eS.se <= tolPorosity_
-         && eH.se <= tolPorosity_
-         && eP.se <= tolPressureDrop_*std::abs(eP.mean)
-        )
-        {
-            status_ = "converged";
-            if (stopAtConvergence_)
+            stopping_ = true;
+            if (log)
             {
-                stopping_ = true;
-                if (log)
-                {
-                    Info<< type() << ' ' << name() << ": converged at t = "
-                        << t << " s; ";
-                    logState(Info);
-                    Info<< "    stopping the run (stopAtConvergence):"
-                        << " one more step, then a final write" << endl;
-                }
-                // One more coupling step, written by the solver (fields and
-                // particles together), then the loop ends
-                Time& runTime = const_cast<Time&>(time_);
-                runTime.setEndTime(t + 1.5*runTime.deltaTValue());
-                runTime.writeOnce();
+                Info<< type() << ' ' << name() << ": converged at t = "
+                    << t << " s; ";
+                logState(Info);
+                Info<< "    stopping the run (stopAtConvergence):"
+                    << " one more step, then a final write" << endl;
             }
+            // One more coupling step, written by the solver (fields and
+            // particles together), then the loop ends
+            Time& runTime = const_cast<Time&>(time_);
+            runTime.setEndTime(t + 1.5*runTime.deltaTValue());
+            runTime.writeOnce();
         }
     }
 }
@@ -506,8 +491,8 @@ void Foam::functionObjects::bedStatistics::logState(Ostream& os) const
     namespace ss = lsfb::steadyState;
     if (onset_ < 0)
     {
-        os  << "not steady yet (bed height still has a trend over "
-            << trendWindow_ << " s)" << nl;
+        os  << "not steady yet (the bed height's transient is not over)"
+            << nl;
         return;
     }
     const std::size_t i0 = ss::indexAt(t_, onset_);
@@ -533,10 +518,10 @@ void Foam::functionObjects::bedStatistics::writeSteady() const
     OFstream os(outputDir()/"steady.dat");
     os  << "# bedStatistics '" << name() << "': the pseudo-steady answer"
         << nl
-        << "# onset: start of the first window of " << trendWindow_
-        << " s with no trend of the bed height (|b W| <= max(t SE(b) W,"
-        << " tol_H), t = t(0.975, B - 2), tol_H = tol_eps H/(1 - eps));"
-        << nl
+        << "# onset: end of the bed height's transient by MSER (batch means"
+        << " of 50 samples, White 1997), the window from it having no trend"
+        << " (|b W| <= max(t SE(b) W, tol_H), t = t(0.975, B - 2), tol_H ="
+        << " tol_eps H/(1 - eps))" << nl
         << "# means from the onset on; standard errors by " << batches_
         << " batch means; halfWidth95 = t(0.975, B-1) SE" << nl
         << "status      " << status_ << nl
@@ -550,8 +535,6 @@ void Foam::functionObjects::bedStatistics::writeSteady() const
     }
     const std::size_t i0 = ss::indexAt(t_, onset_);
     os  << "window      " << t_[i0] << ' ' << t_.back() << nl
-        << "# the window is trendless as a whole too, else the onset moves"
-        << nl
         << "# quantity mean se halfWidth95 lag1(batch means) samples"
         << " batchSize tauInt(s; batches trusted when >= 5 tauInt)" << nl;
     const double dt = time_.deltaTValue();

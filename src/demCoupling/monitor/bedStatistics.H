@@ -18,12 +18,12 @@ Description
       - the total pressure drop (slice below the floor minus the top slice)
         and eq. (35), M (rho_p - rho_f) g/(rho_p A);
 
-    detects pseudo-steady state (the bed height has no trend over a sliding
-    window W: steadyStateStatistics.H states the test; the tolerance is the
-    height change that moves eq. 36 by the porosity tolerance), then
-    averages from its onset with standard errors by batch means (B batches;
-    the averaging window must stay trendless as a whole, else the onset
-    moves on), and stops the run (writing a last time) once every standard
+    detects pseudo-steady state (the onset is the end of the bed height's
+    transient by the marginal standard error rule, MSER, and the window from
+    it on must have no significant trend: steadyStateStatistics.H states
+    both; the trend tolerance is the height change that moves eq. 36 by the
+    porosity tolerance), then averages from its onset with standard errors
+    by batch means (B batches), and stops the run (writing a last time) once every standard
     error is below its tolerance after a minimum averaging window and the
     batches are at least 5 integrated autocorrelation times long (Sokal's
     estimate of bed height, eq. 37 porosity and pressure drop).  endTime
@@ -48,7 +48,6 @@ Description
                 floor           0.1;    // default: the cloud's bed base
                 sliceThickness  0.01;   // eq. 37 slices [m]
                 percentile      99;     // bed top [%]
-                trendWindow     2;      // W [s]
                 minAverage      2;      // shortest averaging window [s]
                 batches         10;     // batch means
                 tolerances
@@ -89,7 +88,6 @@ class bedStatistics
         scalar floor_;
         scalar dz_;
         scalar percentile_;
-        scalar trendWindow_;
         scalar minAverage_;
         label batches_;
         scalar tolPorosity_;
@@ -123,9 +121,6 @@ class bedStatistics
     // Private Member Functions
 
         void buildGeometry();
-
-        //- Is the window ending at sample j trendless? (sets the onset)
-        bool testOnset(const std::size_t j);
 
         //- Onset, drift and convergence after the newest sample (replay:
         //  rebuilding a restarted run's state, silent, never stops)

@@ -26,16 +26,21 @@ Description
       (c = 5; Sokal, Monte Carlo methods in statistical mechanics, 1997).
       The batch means are trusted when a batch holds at least 10 tau_int.
 
-    - onset of pseudo-steady state (the test the bedStatistics monitor
-      states): at time t the window [t - W, t] is trendless when
+    - trendless: the window [t0, t] of length W has no trend when
           |b| W <= max(z SE(b) W, tol),
       i.e. the change of x across the window is not significant (z =
       t(0.975, B - 2): the long-run variance has ~B - 2 degrees of freedom;
       on AR(1) series the test passes ~92 % of trendless windows) or is
-      below the given tolerance; the onset is the start t - W of the first
-      trendless window.  For a ramp that ends at T_r the first trendless
-      window starts near T_r (a little before: the tolerance admits the
-      ramp's last part).
+      below the given tolerance.
+
+    - mserTruncation: the end of the initial transient by the marginal
+      standard error rule (White, Simulation 69 (1997) 323-334; MSER-m on
+      batch means of m samples): the truncation d that minimises
+          sum_{k >= d} (y_k - ybar_d)^2 / (K - d)^2
+      over the K batch means y_k, i.e. the standard error of the mean of
+      what is kept.  A minimum beyond K/2 means the transient may not be
+      over (the rule's own restriction): no onset yet.  For a ramp that
+      ends at T_r it finds T_r.
 
 SourceFiles
     (header only)
@@ -265,6 +270,49 @@ inline bool trendless
     }
     const double W = t.back() - t[from];
     return std::abs(s.b)*W <= std::max(z*s.se*W, tol);
+}
+
+
+//- MSER-m truncation: the first sample index of the steady part of x, or
+//  x.size() when the minimum lies beyond half of the batches
+inline std::size_t mserTruncation
+(
+    const std::vector<double>& x,
+    const std::size_t m
+)
+{
+    const std::size_t K = m > 0 ? x.size()/m : 0;
+    if (K < 10)
+    {
+        return x.size();
+    }
+    std::vector<double> y(K, 0.0);
+    for (std::size_t k = 0; k < K; ++k)
+    {
+        for (std::size_t i = 0; i < m; ++i) y[k] += x[k*m + i];
+        y[k] /= m;
+    }
+    // suffix sums of y and y^2
+    std::vector<double> s1(K + 1, 0.0), s2(K + 1, 0.0);
+    for (std::size_t k = K; k-- > 0;)
+    {
+        s1[k] = s1[k + 1] + y[k];
+        s2[k] = s2[k + 1] + y[k]*y[k];
+    }
+    std::size_t best = 0;
+    double bestVal = HUGE_VAL;
+    for (std::size_t d = 0; d + 5 <= K; ++d)
+    {
+        const double n = double(K - d);
+        const double ss = s2[d] - s1[d]*s1[d]/n;      // sum of squares
+        const double v = std::max(ss, 0.0)/(n*n);
+        if (v < bestVal)
+        {
+            bestVal = v;
+            best = d;
+        }
+    }
+    return best <= K/2 ? best*m : x.size();
 }
 
 
