@@ -41,6 +41,7 @@ Usage
 #include "demCoupling.H"
 #include "gravityMeshObject.H"
 #include "fvOptions.H"
+#include "IFstream.H"
 
 #include <chrono>
 
@@ -75,6 +76,7 @@ int main(int argc, char *argv[])
 
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
+    #include "setAsideIncompleteTimes.H"
     #include "createTime.H"
     #include "createMesh.H"
     #include "createControl.H"

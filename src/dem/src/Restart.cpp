@@ -8,6 +8,7 @@
  * Format: "LSFBDEM\0", uint32 version, then the fields in the order of serialise() below, in the
  * machine's native byte order (little-endian on every supported platform).
  */
+#include <cstdio>
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
@@ -173,14 +174,27 @@ void System::writeRestart(const std::string& path) const {
   // the contact loop's copy of the tangential histories goes back to the Verlet list first
   // (logically const: the state is unchanged)
   const_cast<SystemImpl&>(*impl_).syncInnerHistory();
-  std::ofstream o(path, std::ios::binary | std::ios::trunc);
-  if (!o) throw Error("writeRestart: cannot open '" + path + "' for writing");
-  o.write(kMagic, 8);
-  Writer w{o};
-  w.pod(kVersion);
-  serialise(w, *impl_);
-  o.flush();
-  if (!o) throw Error("writeRestart: writing '" + path + "' failed (disk full?)");
+  // Written under a temporary name and renamed when complete: a process
+  // killed during the write leaves the previous file (or none), never a
+  // truncated one under the real name
+  const std::string tmp = path + ".writing";
+  {
+    std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
+    if (!o) throw Error("writeRestart: cannot open '" + tmp + "' for writing");
+    o.write(kMagic, 8);
+    Writer w{o};
+    w.pod(kVersion);
+    serialise(w, *impl_);
+    o.flush();
+    if (!o) {
+      std::remove(tmp.c_str());
+      throw Error("writeRestart: writing '" + tmp + "' failed (disk full?)");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw Error("writeRestart: cannot rename '" + tmp + "' to '" + path + "'");
+  }
 }
 
 System System::readRestart(const std::string& path) {

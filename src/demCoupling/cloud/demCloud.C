@@ -713,6 +713,28 @@ Foam::lsfb::demCloud::demCloud(const fvMesh& mesh, const vector& g)
     }
     else
     {
+        // A later time without its restart is an interrupted write (or a
+        // folder of fluid fields only): inserting fresh particles there
+        // would silently lose the bed
+        scalar tFirst = GREAT;
+        for (const instant& t : Time::findTimes(mesh.time().path(), "constant"))
+        {
+            if (t.name() != "constant")
+            {
+                tFirst = min(tFirst, t.value());
+            }
+        }
+        if (mesh.time().value() > tFirst + 0.5*mesh.time().deltaTValue())
+        {
+            FatalErrorInFunction
+                << "The run starts at t = " << mesh.time().timeName()
+                << " but " << rst << " does not exist: that write was"
+                << " interrupted, or the folder holds fluid fields only."
+                << nl << "    Remove the folder to start from the previous"
+                << " write, or give startFrom latestTime (incomplete times are"
+                << " then set aside)." << exit(FatalError);
+        }
+
         const dictionary& pd = dict_.subDict("particles");
         const word source(pd.get<word>("source"));
 

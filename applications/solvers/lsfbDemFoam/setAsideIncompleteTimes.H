@@ -1,0 +1,49 @@
+// Crash safety: the last write of a run that was killed may be incomplete.
+// The solver writes a time's fields first, then its particles, and the DEM
+// restart last, under a temporary name renamed when complete; so a time
+// folder holds a complete, restartable state exactly when it holds
+// dem/system.restart.  Before the time is selected (startFrom latestTime),
+// every later time folder without one is set aside as <time>.incomplete, so
+// the run restarts from the last complete write instead of a half-written
+// one (with the fluid of one time and, without a restart, freshly inserted
+// particles).
+{
+    const fileName casePath(args.path());
+    IFstream cdFile(casePath/"system"/"controlDict");
+    if (cdFile.good())
+    {
+        const dictionary cd(cdFile);
+        if (cd.getOrDefault<word>("startFrom", "latestTime") == "latestTime")
+        {
+            // numeric times only (findTimes also lists "constant"); the
+            // first is the initial state (0), which has no restart
+            DynamicList<instant> times;
+            for (const instant& t : Time::findTimes(casePath, "constant"))
+            {
+                if (t.name() != "constant")
+                {
+                    times.append(t);
+                }
+            }
+            for (label i = 1; i < times.size(); ++i)
+            {
+                const fileName dir(casePath/times[i].name());
+                if (!isFile(dir/"dem"/"system.restart"))
+                {
+                    fileName aside(dir + ".incomplete");
+                    for (label k = 2; exists(aside); ++k)
+                    {
+                        aside = dir + ".incomplete" + Foam::name(k);
+                    }
+                    mv(dir, aside);
+                    Warning
+                        << "Time " << times[i].name() << " has no DEM restart"
+                        << " (dem/system.restart): its write was interrupted."
+                        << nl << "    Set aside as " << aside.name()
+                        << "; the run starts from the last complete write."
+                        << endl;
+                }
+            }
+        }
+    }
+}
