@@ -9,12 +9,22 @@
 #include "addToRunTimeSelectionTable.H"
 
 #include "IFstream.H"
+#include "wallPolyPatch.H"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
+
+namespace
+{
+    inline double NaN()
+    {
+        return std::numeric_limits<double>::quiet_NaN();
+    }
+}
 
 namespace Foam
 {
@@ -192,6 +202,33 @@ void Foam::functionObjects::bedStatistics::buildGeometry()
 
     readPrevious();
 
+    // Fig. 4's channelling measure: cells within 0.4 R of the axis and the
+    // cells on the wall patches (as bin/lsfbBedProfiles)
+    isWallCell_.setSize(mesh_.nCells(), false);
+    scalar R = 0;
+    for (const polyPatch& pp : mesh_.boundaryMesh())
+    {
+        if (isA<wallPolyPatch>(pp))
+        {
+            for (const label c : pp.faceCells())
+            {
+                isWallCell_[c] = true;
+            }
+            for (const point& fc : pp.faceCentres())
+            {
+                R = max(R, std::hypot(fc.x(), fc.y()));
+            }
+        }
+    }
+    reduce(R, maxOp<scalar>());
+    isCentreCell_.setSize(mesh_.nCells(), false);
+    forAll(C, i)
+    {
+        isCentreCell_[i] = std::hypot(C[i].x(), C[i].y()) < 0.4*R;
+    }
+
+    readPrevious();
+
     if (Pstream::master())
     {
         mkDir(outputDir());
@@ -201,7 +238,8 @@ void Foam::functionObjects::bedStatistics::buildGeometry()
             << " m2, slices " << dz_ << " m, bed top: " << percentile_
             << "th percentile of z + r" << nl
             << "# time bedHeight epsHeight(eq36) epsSlope(eq37) dP(Pa)"
-            << " dPeq35(Pa)" << endl;
+            << " dPeq35(Pa) centreToWall(Uz within 0.4 R / Uz of the wall"
+            << " cells, 1 cm about mid-bed; Fig. 4)" << endl;
     }
     geometryDone_ = true;
 }
@@ -214,7 +252,7 @@ void Foam::functionObjects::bedStatistics::readPrevious()
     const fileName dir(time_.globalPath()/functionObject::outputPrefix/name());
     const scalar tStart = time_.startTime().value();
     const scalar tol = 0.5*time_.deltaTValue();
-    std::vector<std::array<double, 6>> rows;
+    std::vector<std::array<double, 7>> rows;
     for (const fileName& sub : readDir(dir, fileName::DIRECTORY))
     {
         IFstream is(dir/sub/"bed.dat");
@@ -230,17 +268,18 @@ void Foam::functionObjects::bedStatistics::readPrevious()
                 continue;
             }
             std::istringstream ls(line);
-            std::array<double, 6> r;
+            std::array<double, 7> r;
+            r[6] = NaN();
             bool ok = true;
-            for (double& v : r)
+            for (std::size_t k = 0; k < r.size(); ++k)
             {
                 std::string tok;
                 if (!(ls >> tok))
                 {
-                    ok = false;
+                    ok = (k >= 6);  // files without the centre/wall column
                     break;
                 }
-                v = std::strtod(tok.c_str(), nullptr);
+                r[k] = std::strtod(tok.c_str(), nullptr);
             }
             if (ok && r[0] < tStart + tol)
             {
@@ -251,12 +290,12 @@ void Foam::functionObjects::bedStatistics::readPrevious()
     std::sort
     (
         rows.begin(), rows.end(),
-        [](const std::array<double, 6>& a, const std::array<double, 6>& b)
+        [](const std::array<double, 7>& a, const std::array<double, 7>& b)
         {
             return a[0] < b[0];
         }
     );
-    for (const std::array<double, 6>& r : rows)
+    for (const std::array<double, 7>& r : rows)
     {
         if (!t_.empty() && r[0] < t_.back() + tol)
         {
@@ -268,6 +307,7 @@ void Foam::functionObjects::bedStatistics::readPrevious()
         epsSlope_.push_back(r[3]);
         dP_.push_back(r[4]);
         dP35_.push_back(r[5]);
+        centreToWall_.push_back(r[6]);
         update(true);
     }
     if (!t_.empty())
@@ -434,7 +474,7 @@ bool Foam::functionObjects::bedStatistics::execute()
 
     const scalar dP35 = M*(rhoP - rhoF)*g/(rhoP*area_);
     const scalar dP = pz[0] - pz[nSlices_ - 1];
-    const scalar epsH = H > 0 ? 1 - M/(rhoP*area_*H) : std::nan("");
+    const scalar epsH = H > 0 ? 1 - M/(rhoP*area_*H) : NaN();
 
     // eq. (37): slope of the slices above the floor until p has fallen by
     // 0.9 of the eq. 35 drop (at least 3 slices)
@@ -466,8 +506,43 @@ bool Foam::functionObjects::bedStatistics::execute()
     const scalar slope = Szz > 0 ? -Szp/Szz : 0;
     const scalar epsSlope = 1 - slope/((rhoP - rhoF)*g);
 
+    // Centre-to-wall interstitial velocity at the middle of the bed (Fig. 4)
+    scalar cw = NaN();
+    if (mesh_.foundObject<volVectorField>("U"))
+    {
+        const volVectorField& U = mesh_.lookupObject<volVectorField>("U");
+        const scalar zMid = floor_ + 0.5*H;
+        const vectorField& C = mesh_.C();
+        scalar uc = 0, vc = 0, uw = 0, vw = 0;
+        forAll(C, i)
+        {
+            if (mag(C[i].z() - zMid) <= dz_)
+            {
+                if (isCentreCell_[i])
+                {
+                    uc += V[i]*U[i].z();
+                    vc += V[i];
+                }
+                else if (isWallCell_[i])
+                {
+                    uw += V[i]*U[i].z();
+                    vw += V[i];
+                }
+            }
+        }
+        reduce(uc, sumOp<scalar>());
+        reduce(vc, sumOp<scalar>());
+        reduce(uw, sumOp<scalar>());
+        reduce(vw, sumOp<scalar>());
+        if (vc > 0 && vw > 0 && mag(uw) > SMALL)
+        {
+            cw = (uc/vc)/(uw/vw);
+        }
+    }
+
     const scalar t = time_.value();
     t_.push_back(t);
+    centreToWall_.push_back(cw);
     H_.push_back(H);
     epsHeight_.push_back(epsH);
     epsSlope_.push_back(epsSlope);
@@ -478,7 +553,7 @@ bool Foam::functionObjects::bedStatistics::execute()
     {
         bedFile_()
             << t << ' ' << H << ' ' << epsH << ' ' << epsSlope << ' '
-            << dP << ' ' << dP35 << endl;
+            << dP << ' ' << dP35 << ' ' << cw << endl;
     }
 
     update(false);
@@ -551,6 +626,7 @@ void Foam::functionObjects::bedStatistics::writeSteady() const
     row("epsHeight", epsHeight_);
     row("epsSlope", epsSlope_);
     row("dP", dP_);
+    row("centreToWall", centreToWall_);
     os  << "dPeq35 " << dP35_.back() << nl;
 }
 

@@ -17,6 +17,9 @@ Description
         rho_f) g),
       - the total pressure drop (slice below the floor minus the top slice)
         and eq. (35), M (rho_p - rho_f) g/(rho_p A);
+      - the channelling measure of Fig. 4: the interstitial Uz of the cells
+        within 0.4 R of the axis over that of the cells on the wall, both
+        within one slice of the bed's middle height;
 
     detects pseudo-steady state (the onset is the end of the bed height's
     transient by the marginal standard error rule, MSER, and the window from
@@ -105,11 +108,14 @@ class bedStatistics
         labelList sliceOfCell_;
         scalarField sliceV_;
         scalarField sliceZ_;
+        boolList isWallCell_;
+        boolList isCentreCell_;
 
 
     // Series
 
         std::vector<double> t_, H_, epsHeight_, epsSlope_, dP_, dP35_;
+        std::vector<double> centreToWall_;
         scalar onset_;
         word status_;
         bool stopping_;
