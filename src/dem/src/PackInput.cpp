@@ -9,7 +9,10 @@
 #include <functional>
 #include <map>
 #include <ostream>
+#include <cctype>
+#include <set>
 #include <sstream>
+#include <vector>
 
 #include "dem/Insertion.hpp"
 #include "dem/PackBed.hpp"
@@ -18,7 +21,24 @@ namespace dem {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+
+// Levenshtein distance, for "did you mean" on a misspelled key
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      const bool same = std::tolower(a[i - 1]) == std::tolower(b[j - 1]);
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
 }
+}  // namespace
 
 PackSpec readPackSpec(const std::string& path) {
   std::ifstream in(path);
@@ -55,6 +75,8 @@ PackSpec readPackSpec(const std::string& path) {
   keys["threads"] = [&](std::istream& is) { is >> s.threads; };
   keys["output"] = [&](std::istream& is) { is >> s.output; };
   keys["vtp"] = [&](std::istream& is) { is >> s.vtp; };
+  std::set<std::string> seen;
+  std::map<std::string, int> firstLine;
   std::string line;
   int ln = 0;
   while (std::getline(in, line)) {
@@ -67,10 +89,24 @@ PackSpec readPackSpec(const std::string& path) {
     auto it = keys.find(key);
     const std::string where = path + ":" + std::to_string(ln) + ": ";
     if (it == keys.end()) {
-      std::string valid;
-      for (const auto& k : keys) valid += " " + k.first;
-      throw Error(where + "unknown key '" + key + "'; valid keys:" + valid);
+      std::string valid, best;
+      std::size_t bestD = std::string::npos;
+      for (const auto& k : keys) {
+        valid += " " + k.first;
+        const std::size_t d = editDistance(key, k.first);
+        if (d < bestD) {
+          bestD = d;
+          best = k.first;
+        }
+      }
+      const std::string hint =
+          bestD <= std::max<std::size_t>(2, key.size() / 3) ? " (did you mean '" + best + "'?)" : "";
+      throw Error(where + "unknown key '" + key + "'" + hint + "; valid keys:" + valid);
     }
+    if (!seen.insert(key).second)
+      throw Error(where + "'" + key + "' is given twice (line " + std::to_string(firstLine[key]) +
+                  " and here)");
+    firstLine[key] = ln;
     it->second(is);
     if (is.fail()) throw Error(where + "bad value for '" + key + "'");
     std::string rest;

@@ -112,7 +112,10 @@ TEST(Errors, BadMaterialAndPackInput) {
       {"restitution"});
   const std::string p = ::testing::TempDir() + "bad.pack";
   std::ofstream(p) << "particleDiameter 0.003\ndensity 1000\ncount 10\nouput x\n";
-  expectError([&] { dem::readPackSpec(p); }, {"unknown key 'ouput'", ":4:"});
+  expectError([&] { dem::readPackSpec(p); },
+              {"unknown key 'ouput'", ":4:", "did you mean 'output'"});
+  std::ofstream(p) << "particleDiameter 0.003\ndensity 1000\ncount 10\ndensity 2000\noutput x\n";
+  expectError([&] { dem::readPackSpec(p); }, {"'density' is given twice", "line 2", ":4:"});
 }
 
 TEST(StlWall, BouncesLikeAPlane) {
