@@ -121,6 +121,15 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl;
 
+        // Exact restarts: an inletOutlet outlet keeps its inflow/outflow
+        // switch (valueFraction) from its last update, which a restart
+        // does not store, and the explicit terms (grad U in the forces and
+        // the viscous stress) see it through the patch gradient.  Update
+        // the conditions from the current flux first, so a step depends
+        // only on the written state.
+        U.boundaryFieldRef().updateCoeffs();
+        U.correctBoundaryConditions();
+
         // 1. Coupling: forces, DEM, void fraction, momentum source
         coupling.evolve(U, p);
 
