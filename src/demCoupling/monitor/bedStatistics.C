@@ -50,6 +50,7 @@ Foam::functionObjects::bedStatistics::bedStatistics
     dz_(0.01),
     percentile_(99),
     minAverage_(2),
+    minBatch_(1),
     batches_(10),
     tolPorosity_(0.003),
     tolPressureDrop_(0.005),
@@ -83,7 +84,8 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
             "timeEnd", "executeControl", "executeInterval", "writeControl",
             "writeInterval",
             // bedStatistics
-            "floor", "sliceThickness", "percentile", "minAverage", "batches", "tolerances", "stopAtConvergence", "p"
+            "floor", "sliceThickness", "percentile", "minAverage",
+            "minBatch", "batches", "tolerances", "stopAtConvergence", "p"
         }
     );
 
@@ -91,6 +93,7 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
     dz_ = dict.getOrDefault<scalar>("sliceThickness", 0.01);
     percentile_ = dict.getOrDefault<scalar>("percentile", 99);
     minAverage_ = dict.getOrDefault<scalar>("minAverage", 2);
+    minBatch_ = dict.getOrDefault<scalar>("minBatch", 1);
     batches_ = dict.getOrDefault<label>("batches", 10);
     stopAtConvergence_ = dict.getOrDefault<bool>("stopAtConvergence", true);
     pName_ = dict.getOrDefault<word>("p", "p");
@@ -112,6 +115,7 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
     };
     positive("sliceThickness", dz_);
     positive("minAverage", minAverage_);
+    positive("minBatch", minBatch_);
     positive("tolerances/porosity", tolPorosity_);
     positive("tolerances/pressureDrop", tolPressureDrop_);
     if (percentile_ <= 0 || percentile_ > 100)
@@ -380,17 +384,25 @@ void Foam::functionObjects::bedStatistics::update(const bool replay)
     }
 
     // Convergence: every standard error below its tolerance, and batches
-    // of at least 5 correlation times (on AR(1) series the 95 % interval
-    // then covers the mean in ~93 % of seeds)
+    // that the batch-means estimate can trust:
+    //  - at least 5 correlation times (on AR(1) series the 95 % interval
+    //    then covers the mean in ~93 % of seeds),
+    //  - at least minBatch seconds: a bed that oscillates (the half alumina
+    //    bed: ~0.55 s) has a small tau_int, its autocorrelation nearly
+    //    summing to zero, while batches shorter than a few periods
+    //    alternate; and |lag-1 correlation of the batch means| < 0.5.
     const ss::estimate eS = ss::batchMeans(epsSlope_, i0, batches_);
     const ss::estimate eH = ss::batchMeans(epsHeight_, i0, batches_);
     const ss::estimate eP = ss::batchMeans(dP_, i0, batches_);
     const std::size_t mb = eS.batchSize;
-    bool longBatches = true;
+    const scalar batchSeconds = mb*time_.deltaTValue();
+    bool longBatches = batchSeconds >= minBatch_*(1 - 1e-9);
     for (const std::vector<double>* x : {&H_, &epsSlope_, &dP_})
     {
         const ss::correlation c = ss::integratedTime(*x, i0, mb);
-        longBatches = longBatches && c.found && 5*c.tau <= mb;
+        const ss::estimate e = ss::batchMeans(*x, i0, batches_);
+        longBatches =
+            longBatches && c.found && 5*c.tau <= mb && std::abs(e.lag1) < 0.5;
     }
     if
     (

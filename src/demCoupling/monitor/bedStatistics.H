@@ -28,8 +28,10 @@ Description
     porosity tolerance), then averages from its onset with standard errors
     by batch means (B batches), and stops the run (writing a last time) once every standard
     error is below its tolerance after a minimum averaging window and the
-    batches are at least 5 integrated autocorrelation times long (Sokal's
-    estimate of bed height, eq. 37 porosity and pressure drop).  endTime
+    batches are at least 5 integrated autocorrelation times (Sokal's
+    estimate of bed height, eq. 37 porosity and pressure drop) and minBatch
+    seconds long, with batch means whose lag-1 correlation is below 0.5 in
+    magnitude (an oscillating bed fools tau_int alone).  endTime
     still bounds it.  A restarted run continues the series of the earlier
     output folders (every postProcessing/<name>/<time>/bed.dat, up to its
     start time).
@@ -52,6 +54,7 @@ Description
                 sliceThickness  0.01;   // eq. 37 slices [m]
                 percentile      99;     // bed top [%]
                 minAverage      2;      // shortest averaging window [s]
+                minBatch        1;      // shortest batch [s] (oscillating beds)
                 batches         10;     // batch means
                 tolerances
                 {
@@ -92,6 +95,7 @@ class bedStatistics
         scalar dz_;
         scalar percentile_;
         scalar minAverage_;
+        scalar minBatch_;
         label batches_;
         scalar tolPorosity_;
         scalar tolPressureDrop_;
