@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 namespace
 {
@@ -394,15 +395,18 @@ void Foam::functionObjects::bedStatistics::update(const bool replay)
     const ss::estimate eS = ss::batchMeans(epsSlope_, i0, batches_);
     const ss::estimate eH = ss::batchMeans(epsHeight_, i0, batches_);
     const ss::estimate eP = ss::batchMeans(dP_, i0, batches_);
+    const ss::estimate eB = ss::batchMeans(H_, i0, batches_);
     const std::size_t mb = eS.batchSize;
     const scalar batchSeconds = mb*time_.deltaTValue();
     bool longBatches = batchSeconds >= minBatch_*(1 - 1e-9);
-    for (const std::vector<double>* x : {&H_, &epsSlope_, &dP_})
+    const std::pair<const std::vector<double>*, const ss::estimate*> checked[] =
+        {{&H_, &eB}, {&epsSlope_, &eS}, {&dP_, &eP}};
+    for (const auto& xe : checked)
     {
-        const ss::correlation c = ss::integratedTime(*x, i0, mb);
-        const ss::estimate e = ss::batchMeans(*x, i0, batches_);
+        const ss::correlation c = ss::integratedTime(*xe.first, i0, mb);
         longBatches =
-            longBatches && c.found && 5*c.tau <= mb && std::abs(e.lag1) < 0.5;
+            longBatches && c.found && 5*c.tau <= mb
+         && std::abs(xe.second->lag1) < 0.5;
     }
     if
     (
