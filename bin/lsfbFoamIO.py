@@ -118,3 +118,42 @@ def cell_geometry(case, time_name):
             subprocess.run(["postProcess", "-case", case, "-func", func, "-time", time_name],
                            check=True, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
     return read_internal_field(cfile), read_internal_field(vfile)
+
+
+def read_time_series(case, name, file_name):
+    """A function object's (or the solver's) time series over restarts:
+    postProcessing/<name>/<startTime>/<file_name>, each folder's rows up to
+    the next folder's start time (a rerun from an earlier write repeats what
+    followed it).  Returns (columns, array); the columns are the names of the
+    last header line that starts with '# time'."""
+    base = os.path.join(case, "postProcessing", name)
+    folders = []
+    for d in os.listdir(base) if os.path.isdir(base) else []:
+        try:
+            folders.append((float(d), os.path.join(base, d, file_name)))
+        except ValueError:
+            continue
+    folders = sorted(f for f in folders if os.path.isfile(f[1]))
+    if not folders:
+        raise FileNotFoundError(f"no {base}/<time>/{file_name}")
+    columns, rows = None, []
+    for k, (start, path) in enumerate(folders):
+        end = folders[k + 1][0] if k + 1 < len(folders) else float("inf")
+        for line in open(path):
+            if line.startswith("# time"):
+                columns = line[1:].split()
+            elif line.strip() and not line.startswith("#"):
+                v = [float(x) for x in line.split()]
+                if v[0] <= end + 1e-9:
+                    rows.append(v)
+    return columns, np.array(rows)
+
+
+def read_run_statistics(case):
+    """The solver's per-coupling-step statistics
+    (postProcessing/lsfbDemFoam/<startTime>/run.dat) as a dict of arrays by
+    column name: time, particles, particleMass(kg), bedHeight(m), epsMin,
+    epsMax, contErrLocal, contErrCumulative, wallDEM(s), wallCoupling(s),
+    wallCFD(s), ghosts, migrated, rssMaxRank(MB), rssTotal(MB)."""
+    columns, d = read_time_series(case, "lsfbDemFoam", "run.dat")
+    return {c: d[:, k] for k, c in enumerate(columns)}

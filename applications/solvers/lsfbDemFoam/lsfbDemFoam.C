@@ -29,7 +29,8 @@ Description
     Restarts from any write time (startFrom latestTime etc.).
 
     Log per step: time, particles, DEM/coupling/CFD wall time, continuity
-    error, bed height, ETA.
+    error, bed height, ETA; the same values as a table, with the particle
+    mass and the memory, in postProcessing/lsfbDemFoam/<startTime>/run.dat.
 
 Usage
     lsfbDemFoam [-case dir]
@@ -42,6 +43,8 @@ Usage
 #include "gravityMeshObject.H"
 #include "fvOptions.H"
 #include "IFstream.H"
+#include "OFstream.H"
+#include "memInfo.H"
 
 #include <chrono>
 
@@ -112,6 +115,7 @@ int main(int argc, char *argv[])
     const auto tStart = clock::now();
     const scalar simStart = runTime.value();
     scalar sumDEM = 0, sumCoupling = 0, sumCFD = 0;
+    #include "runStatistics.H"
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -189,8 +193,36 @@ int main(int argc, char *argv[])
                    )
                 << " since the start" << nl;
         }
+        const scalar height = coupling.cloud().bedHeight();
+        {
+            // the row of run.dat (global values; collective on every rank)
+            const label nGlobal = coupling.cloud().globalSize();
+            const scalar mass = coupling.cloud().totalMass();
+            const scalar epsMin = gMin(eps.primitiveField());
+            const scalar epsMax = gMax(eps.primitiveField());
+            const label ghosts =
+                returnReduce(coupling.cloud().nGhosts(), sumOp<label>());
+            const label migrated = returnReduce
+            (
+                label(coupling.cloud().system().stats().migrated),
+                sumOp<label>()
+            );
+            const scalar rss = runMemory.update().rss()/1024.0;
+            const scalar rssMax = returnReduce(rss, maxOp<scalar>());
+            const scalar rssSum = returnReduce(rss, sumOp<scalar>());
+            if (runStatsFile.valid())
+            {
+                runStatsFile()
+                    << runTime.timeName() << ' ' << nGlobal << ' ' << mass
+                    << ' ' << height << ' ' << epsMin << ' ' << epsMax
+                    << ' ' << sumLocalContErr << ' ' << cumulativeContErr
+                    << ' ' << wDEM << ' ' << wCpl << ' ' << wallCFD
+                    << ' ' << ghosts << ' ' << migrated << ' ' << rssMax
+                    << ' ' << rssSum << endl;
+            }
+        }
         Info
-            << "    bed height " << coupling.cloud().bedHeight() << " m"
+            << "    bed height " << height << " m"
             << "  eps [" << gMin(eps.primitiveField()) << ", "
             << gMax(eps.primitiveField()) << "]"
             << "  elapsed " << hms(elapsed).c_str() << "  ETA " << hms(eta).c_str()

@@ -1,0 +1,27 @@
+// The run's statistics, one row per coupling step, for the tests and the
+// post-processing to read (instead of the log text):
+//   postProcessing/lsfbDemFoam/<startTime>/run.dat
+// A restart opens a new folder named by its start time; a reader takes each
+// folder's rows up to the next folder's start (bin/lsfbFoamIO.py,
+// read_run_statistics).  Written by the master; parallel values are global
+// (sums over the ranks; the memory: the largest rank and the sum).
+autoPtr<OFstream> runStatsFile;
+if (Pstream::master())
+{
+    const fileName dir
+    (
+        runTime.globalPath()/functionObject::outputPrefix/"lsfbDemFoam"
+       /runTime.timeName()
+    );
+    mkDir(dir);
+    runStatsFile.reset(new OFstream(dir/"run.dat"));
+    runStatsFile()
+        << "# lsfbDemFoam run statistics, one row per coupling step"
+        << " (dt_CFD = " << runTime.deltaTValue() << " s), "
+        << Pstream::nProcs() << " rank(s)" << nl
+        << "# time particles particleMass(kg) bedHeight(m) epsMin epsMax"
+        << " contErrLocal contErrCumulative wallDEM(s) wallCoupling(s)"
+        << " wallCFD(s) ghosts migrated rssMaxRank(MB) rssTotal(MB)" << endl;
+    runStatsFile().precision(12);
+}
+memInfo runMemory;
