@@ -157,3 +157,56 @@ def read_run_statistics(case):
     wallCFD(s), ghosts, migrated, rssMaxRank(MB), rssTotal(MB)."""
     columns, d = read_time_series(case, "lsfbDemFoam", "run.dat")
     return {c: d[:, k] for k, c in enumerate(columns)}
+
+
+def case_value(case, dict_path, key):
+    """A scalar entry 'key value;' (or 'key [dims] value;') from a case dictionary."""
+    p = os.path.join(case, dict_path)
+    if not os.path.isfile(p):
+        return None
+    txt = open(p).read()
+    m = re.search(rf"^\s*{key}\s+(?:\[[^\]]*\]\s*)?([-+0-9.eE]+)\s*;", txt, re.M)
+    return float(m.group(1)) if m else None
+
+
+def case_floor(case):
+    """The particle floor of a case, as the solver found it (the header of its run.dat:
+    the plane wall named 'floating', or demProperties' bedBase), else as the solver would
+    find it from demProperties (bedBase, else the plane wall named 'floating'), else None."""
+    stats = os.path.join(case, "postProcessing", "lsfbDemFoam")
+    def start(name):
+        try:
+            return float(name)
+        except ValueError:
+            return None
+    starts = [d for d in (os.listdir(stats) if os.path.isdir(stats) else []) if start(d) is not None]
+    for d in sorted(starts, key=lambda x: -start(x)):
+        f = os.path.join(stats, d, "run.dat")
+        if os.path.isfile(f):
+            for line in open(f):
+                if line.startswith("# bed base"):
+                    return float(line.split()[3])
+                if not line.startswith("#"):
+                    break
+    base = case_value(case, "constant/demProperties", "bedBase")
+    if base is not None:
+        return base
+    p = os.path.join(case, "constant", "demProperties")
+    if os.path.isfile(p):
+        m = re.search(r"floating\s*\{[^}]*?point\s*\(\s*[-+0-9.eE]+\s+[-+0-9.eE]+\s+([-+0-9.eE]+)\s*\)",
+                      open(p).read(), re.S)
+        if m:
+            return float(m.group(1))
+    return None
+
+
+def foam_entry(case, dict_path, entry):
+    """An entry's value as OpenFOAM reads it (foamDictionary -value: #include, #eval
+    and macros expanded), as text; the scripts read a case's values with this instead
+    of restating them."""
+    import subprocess
+    out = subprocess.run(["foamDictionary", os.path.join(case, dict_path), "-entry", entry, "-value"],
+                         capture_output=True, text=True)
+    if out.returncode != 0 or not out.stdout.strip():
+        raise KeyError(f"{os.path.join(case, dict_path)}: no entry '{entry}'")
+    return out.stdout.strip().rstrip(";").strip()

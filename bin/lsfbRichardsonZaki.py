@@ -1,10 +1,14 @@
-"""Richardson-Zaki bed porosity (paper eq. 1) with the Khan & Richardson (1989)
-index n, for the paper's beds: the comparison line of the validation studies.
+"""The paper's bed relations, in one place for every script: the Richardson-Zaki
+porosity (eq. 1) with the Khan & Richardson (1989) index n, the comparison line of
+the validation studies; and eqs. (35)-(37): the fluidized bed's pressure drop and
+its porosity from the bed height and from the pressure slope.
 
     U/U0 = eps^n,   n = (4.8 + 2.4 x)/(1 + x),
     x = 0.043 Ar^0.57 (1 - 2.4 (d/D)^0.27),  Ar = rho_f (rho_p - rho_f) g d^3 / mu^2
 
-U0 is the measured terminal velocity (Table 2).
+U0 is the measured terminal velocity (Table 2).  BEDS holds the paper's particles
+(Table 2/4) for the comparison lines; a case's own values come from the case (its
+particles, constant/transportProperties), never from here.
 """
 import math
 
@@ -43,11 +47,28 @@ def porosity(bed, Q_lpm):
     return (superficial_velocity(Q_lpm) / b["U0"])**(1.0 / n)
 
 
+def eq35(M, rhoP, A, rhoF=RHO_F, g=G):
+    """Eq. (35), the total pressure drop of a fully fluidized bed: its
+    buoyant weight per cross-section, -dp = M (rho_p - rho_f) g / (rho_p A)."""
+    return M * (rhoP - rhoF) * g / (rhoP * A)
+
+
+def eq36(M, rhoP, A, H):
+    """Eq. (36), the bed porosity from its height H: eps = 1 - M / (rho_p A H)."""
+    return 1 - M / (rhoP * A * H)
+
+
+def eq37(slope, rhoP, rhoF=RHO_F, g=G):
+    """Eq. (37), the bed porosity from the pressure slope -dp/dz in its body:
+    eps = 1 - (-dp/dz) / ((rho_p - rho_f) g)."""
+    return 1 - slope / ((rhoP - rhoF) * g)
+
+
 def pressure_drop(bed, M=None, rhoF=RHO_F):
-    """Eq. (35): -dp = M (rho_p - rho_f) g / (rho_p A)."""
+    """Eq. (35) for one of the paper's beds (Table 4 mass, 0.1 m column)."""
     b = BEDS[bed]
     M = b["M"] if M is None else M
-    return M * (b["rhoP"] - rhoF) * G / (b["rhoP"] * area())
+    return eq35(M, b["rhoP"], area(), rhoF)
 
 
 def flow_rates(bed):

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""Independent reference values of the drag and lift laws (paper eqs. 21-34,
-NOTES.md), written from the formulas, not from the C++ code.  Usage:
+"""Independent reference values of the drag and lift laws (paper eqs. 21-34
+and the original papers), written from the formulas, not from the C++ code.  Usage:
     reference.py points   -> the input lines for lsfbTestForceModels
     reference.py check F  -> compare F (its output) with the formulas"""
 import math, sys

@@ -19,6 +19,8 @@ if (Pstream::master())
         << "# lsfbDemFoam run statistics, one row per coupling step"
         << " (dt_CFD = " << runTime.deltaTValue() << " s), "
         << Pstream::nProcs() << " rank(s)" << nl
+        << "# bed base " << coupling.cloud().bedBase() << " m (bed heights"
+        << " are measured from it)" << nl
         << "# time particles particleMass(kg) bedHeight(m) epsMin epsMax"
         << " contErrLocal contErrCumulative wallDEM(s) wallCoupling(s)"
         << " wallCFD(s) ghosts migrated rssMaxRank(MB) rssTotal(MB)" << endl;

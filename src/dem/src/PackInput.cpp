@@ -131,12 +131,15 @@ int setUpCylinder(System& sys, const PackSpec& spec) {
   p.density = spec.density;
   const int mp = sys.addMaterial(p);
   const int mw = sys.addMaterial(spec.wall);
-  // particle-wall properties are the wall's own entries (NOTES.md: e 0.2, mu_s 0.1, mu_r 0.3)
+  // particle-wall properties are the wall's own entries (the paper's input files: e 0.2,
+  // mu_s 0.1, mu_r 0.3)
   sys.setPairProperties(mp, mw, spec.wall.restitution, spec.wall.slidingFriction,
                         spec.wall.rollingFriction);
   const double R = 0.5 * spec.cylinderDiameter;
   sys.addCylinderWall(spec.cx, spec.cy, R, 0.0, spec.cylinderHeight, mw, "cylinder");
-  sys.addPlaneWall(Vec3(spec.cx, spec.cy, spec.floorZ), Vec3::UnitZ(), mw, 0.0, "floor");
+  // the floor is the coupled column's floating wall (the DEM-only plane above the inlet's
+  // calming zone): lsfbDemFoam takes the bed base and the smoothing barrier from it by name
+  sys.addPlaneWall(Vec3(spec.cx, spec.cy, spec.floorZ), Vec3::UnitZ(), mw, 0.0, "floating");
   sys.addPlaneWall(Vec3(spec.cx, spec.cy, spec.cylinderHeight), -Vec3::UnitZ(), mw, 0.0, "top");
   return mp;
 }

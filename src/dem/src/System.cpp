@@ -354,6 +354,13 @@ void System::setNeighbourSkins(double skinFraction, double innerSkinFraction) {
 const Timings& System::timings() const { return impl_->timings; }
 int System::wallCount() const { return int(impl_->walls.size()); }
 
+std::vector<System::PlaneWall> System::planeWalls() const {
+  std::vector<PlaneWall> planes;
+  for (const Wall& w : impl_->walls)
+    if (w.type == WallType::Plane) planes.push_back(PlaneWall{w.name, w.point, w.normal});
+  return planes;
+}
+
 double System::kineticEnergy() const {
   const SystemImpl& s = *impl_;
   double e = 0;

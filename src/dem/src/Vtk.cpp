@@ -2,8 +2,8 @@
  * @file Vtk.cpp
  * @brief Post-processing output: VTK XML PolyData (.vtp) of the particles and .pvd series.
  *
- * The .vtp has one vertex per particle and the point arrays id (Int64), diameter, velocity,
- * angularVelocity, force (Float64) and contactCount (Int32), ASCII, readable by ParaView and
+ * The .vtp has one vertex per particle and the point arrays id (Int64), diameter, density,
+ * velocity, angularVelocity, force (Float64), contactCount and material (Int32), ASCII, readable by ParaView and
  * python3-vtk9 (vtkXMLPolyDataReader).
  */
 #include <cstdio>
@@ -40,6 +40,8 @@ void System::writeVtp(const std::string& path) const {
   t.f.assign(s.f.begin(), s.f.begin() + n);
   t.contactCount.assign(s.contactCount.begin(), s.contactCount.begin() + n);
   t.material.assign(s.mat.begin(), s.mat.begin() + n);
+  t.density.resize(n);
+  for (std::size_t i = 0; i < n; ++i) t.density[i] = s.materials[s.mat[i]].density;
   dem::writeVtp(path, t);
 }
 
@@ -48,7 +50,8 @@ void writeVtp(const std::string& path, const ParticleTable& s) {
   if (!o) throw Error("writeVtp: cannot open '" + path + "' for writing");
   const std::size_t n = s.id.size();
   if (s.r.size() != n || s.x.size() != n || s.v.size() != n || s.w.size() != n ||
-      s.f.size() != n || s.contactCount.size() != n || s.material.size() != n)
+      s.f.size() != n || s.contactCount.size() != n || s.material.size() != n ||
+      s.density.size() != n)
     throw Error("writeVtp: the arrays of the particle table differ in length");
   o << "<?xml version=\"1.0\"?>\n"
     << "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\" "
@@ -64,6 +67,12 @@ void writeVtp(const std::string& path, const ParticleTable& s) {
   char buf[64];
   for (std::size_t i = 0; i < n; ++i) {
     std::snprintf(buf, sizeof buf, "%.9g\n", 2 * s.r[i]);
+    o << buf;
+  }
+  o << "        </DataArray>\n";
+  o << "        <DataArray type=\"Float64\" Name=\"density\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n; ++i) {
+    std::snprintf(buf, sizeof buf, "%.9g\n", s.density[i]);
     o << buf;
   }
   o << "        </DataArray>\n";

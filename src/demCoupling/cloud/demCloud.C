@@ -242,10 +242,6 @@ void Foam::lsfb::demCloud::readWalls(const dictionary& dict)
                 (
                     toDem(point), toDem(normal), mat, halfExtent, name
                 );
-                if (normal.z() > 0.99)
-                {
-                    bedBase_ = max(bedBase_, point.z());
-                }
             }
             else if (type == "cylinder")
             {
@@ -618,6 +614,7 @@ Foam::lsfb::demCloud::demCloud(const fvMesh& mesh, const vector& g)
     cells_(),
     ids_(),
     bedBase_(mesh.bounds().min().z()),
+    bedBaseSource_(),
     nSnapped_(0),
     dMax_(0),
     dMean_(0)
@@ -630,29 +627,6 @@ Foam::lsfb::demCloud::demCloud(const fvMesh& mesh, const vector& g)
             << "Missing or non-positive entry 'timeStep' (dt_DEM [s])"
             << exit(FatalIOError);
     }
-
-    // The bed base (highest upward plane) is known from the walls entry
-    // even when the walls themselves come from a restart file
-    const dictionary* wallsPtr = dict_.findDict("walls");
-    if (wallsPtr)
-    {
-        for (const entry& e : *wallsPtr)
-        {
-            if (e.isDict() && e.dict().getOrDefault<word>("type", "") == "plane")
-            {
-                vector n(e.dict().get<vector>("normal"));
-                n /= mag(n) + VSMALL;
-                if (n.z() > 0.99)
-                {
-                    bedBase_ =
-                        max(bedBase_, e.dict().get<vector>("point").z());
-                }
-            }
-        }
-    }
-
-    // Or given: z of the surface the bed rests on [m]
-    dict_.readIfPresent("bedBase", bedBase_);
 
     fileName rst(restartPath(mesh.time().timeName()));
 
@@ -762,6 +736,8 @@ Foam::lsfb::demCloud::demCloud(const fvMesh& mesh, const vector& g)
             system_->setThreads(int(threads));
         }
     }
+
+    setBedBase();
 
     // -parallel: the DEM follows the mesh decomposition (a rank keeps the
     // particles of its cells, with ghosts of its neighbours' near them)
@@ -1101,6 +1077,83 @@ Foam::scalar Foam::lsfb::demCloud::percentileOf
 }
 
 
+void Foam::lsfb::demCloud::setBedBase()
+{
+    // The surface the bed rests on, stated once: the plane wall named
+    // 'floating' (demProperties walls, or the packed bed's walls, which
+    // demPackBed names so), else the highest upward-facing plane wall,
+    // else the bottom of the mesh.  demProperties' bedBase is for a case
+    // without such a wall; where it contradicts the walls it is an error.
+    scalar fromWalls = -GREAT;
+    std::string source;
+    for (const dem::System::PlaneWall& w : system_->planeWalls())
+    {
+        const bool up = w.normal[2] > 0.99;
+        if (w.name == "floating")
+        {
+            if (!up)
+            {
+                FatalIOErrorInFunction(dict_)
+                    << "The plane wall 'floating' (the surface the bed rests"
+                    << " on) must face upwards; its normal is ("
+                    << w.normal[0] << ' ' << w.normal[1] << ' ' << w.normal[2]
+                    << ")" << exit(FatalIOError);
+            }
+            fromWalls = w.point[2];
+            source = "the plane wall 'floating'";
+            break;
+        }
+        if (up && w.point[2] > fromWalls)
+        {
+            fromWalls = w.point[2];
+            source = "the highest upward plane wall '" + w.name + "'";
+        }
+    }
+    scalar given = 0;
+    if (dict_.readIfPresent("bedBase", given))
+    {
+        if (fromWalls > -GREAT && mag(given - fromWalls) > 1e-9)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "bedBase " << given << " contradicts " << source.c_str()
+                << " at z = " << fromWalls << " m: the walls state the bed"
+                << " base; remove the entry bedBase" << exit(FatalIOError);
+        }
+        bedBase_ = given;
+        bedBaseSource_ = "demProperties bedBase";
+    }
+    else if (fromWalls > -GREAT)
+    {
+        bedBase_ = fromWalls;
+        bedBaseSource_ = source;
+    }
+    else
+    {
+        bedBaseSource_ = "the bottom of the mesh";
+    }
+}
+
+
+bool Foam::lsfb::demCloud::planeWall
+(
+    const word& name,
+    vector& point,
+    vector& normal
+) const
+{
+    for (const dem::System::PlaneWall& w : system_->planeWalls())
+    {
+        if (w.name == name)
+        {
+            point = vector(w.point[0], w.point[1], w.point[2]);
+            normal = vector(w.normal[0], w.normal[1], w.normal[2]);
+            return true;
+        }
+    }
+    return false;
+}
+
+
 Foam::scalar Foam::lsfb::demCloud::totalMass() const
 {
     scalar M = 0;
@@ -1251,6 +1304,7 @@ void Foam::lsfb::demCloud::writeGatheredVtp(const fileName& path) const
             t.v.push_back(toDem(v[k][i]));
             t.w.push_back(toDem(w[k][i]));
             t.f.push_back(toDem(f[k][i]));
+            t.density.push_back(system_->material(int(mat[k][i])).density);
         }
     }
     mkDir(path.path());
@@ -1267,7 +1321,7 @@ void Foam::lsfb::demCloud::report(Ostream& os) const
         << " thread(s)" << nl
         << "    dt_DEM " << timeStep_ << " s, Rayleigh time " << tR
         << " s, dt_DEM/t_R " << timeStep_/tR << nl
-        << "    bed base (floating wall / bottom) z = " << bedBase_ << " m"
+        << "    bed base z = " << bedBase_ << " m (" << bedBaseSource_.c_str() << ")"
         << (frozen_ ? ", particles FROZEN (no DEM advance)" : "") << nl;
 
     // S_c/d_p (eq. 39): V_c^(1/3)/d_p over the cells

@@ -94,6 +94,9 @@ class demCloud
         //- Height of the upward-facing plane wall the bed rests on [m]
         scalar bedBase_;
 
+        //- Where bedBase_ came from (for the log)
+        string bedBaseSource_;
+
         //- Particles attached to their nearest cell in the last locate()
         label nSnapped_;
 
@@ -108,6 +111,10 @@ class demCloud
 
         //- Build a fresh system from demProperties (insertion)
         void buildFromDict(const vector& g);
+
+        //- The bed base from the walls (the plane named 'floating') or
+        //  demProperties' bedBase, checked against each other
+        void setBedBase();
 
         //- Read materials; returns the material indices by name
         void readMaterials(const dictionary& dict);
@@ -270,6 +277,10 @@ public:
         {
             return bedTop(99) - bedBase_;
         }
+
+        //- A DEM plane wall by name (false: none), e.g. the floating wall
+        //  that the smoothing barriers refer to
+        bool planeWall(const word& name, vector& point, vector& normal) const;
 
         //- Total particle mass [kg] and solid volume [m3]
         scalar totalMass() const;

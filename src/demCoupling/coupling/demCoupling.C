@@ -146,7 +146,7 @@ bool Foam::lsfb::demCoupling::checkInput(const dictionary& dict)
                 {
                     if (b.isDict())
                     {
-                        checkKeywords(b.dict(), {"point", "normal"});
+                        checkKeywords(b.dict(), {"point", "normal", "wall"});
                     }
                 }
             }
@@ -162,6 +162,66 @@ bool Foam::lsfb::demCoupling::checkInput(const dictionary& dict)
         }
     }
     return true;
+}
+
+
+Foam::dictionary Foam::lsfb::demCoupling::withWallBarriers
+(
+    const dictionary& sd
+) const
+{
+    // A barrier is a plane (point, normal) or a DEM plane wall by name,
+    // e.g. floating { wall floating; }: the floating wall's height is then
+    // stated once, by the walls (demProperties or the packed bed)
+    dictionary result(sd);
+    dictionary* bd = result.findDict("barriers");
+    if (!bd)
+    {
+        return result;
+    }
+    for (entry& b : *bd)
+    {
+        if (!b.isDict())
+        {
+            continue;
+        }
+        dictionary& d = b.dict();
+        word wall;
+        if (!d.readIfPresent("wall", wall))
+        {
+            if (!d.found("point") || !d.found("normal"))
+            {
+                FatalIOErrorInFunction(d)
+                    << "Barrier " << b.keyword() << " needs 'wall <name>'"
+                    << " (a DEM plane wall) or 'point' and 'normal'"
+                    << exit(FatalIOError);
+            }
+            continue;
+        }
+        if (d.found("point") || d.found("normal"))
+        {
+            FatalIOErrorInFunction(d)
+                << "Barrier " << b.keyword() << ": 'wall " << wall << "'"
+                << " states the plane; remove 'point' and 'normal'"
+                << exit(FatalIOError);
+        }
+        vector pt, n;
+        if (!cloud_.planeWall(wall, pt, n))
+        {
+            wordList planes;
+            for (const dem::System::PlaneWall& w : cloud_.system().planeWalls())
+            {
+                planes.append(word(w.name));
+            }
+            FatalIOErrorInFunction(d)
+                << "Barrier " << b.keyword() << ": no DEM plane wall '" << wall
+                << "'; the plane walls are " << planes << exit(FatalIOError);
+        }
+        d.remove("wall");
+        d.add("point", pt);
+        d.add("normal", n);
+    }
+    return result;
 }
 
 
@@ -437,14 +497,17 @@ Foam::lsfb::demCoupling::demCoupling
     {
         const dictionary& vd = dict_.subDict("voidFraction");
         voidFractionModel_ = voidFractionModel::New(vd);
-        smoothing_ = smoothingModel::New(vd.subDict("smoothing"));
+        smoothing_ =
+            smoothingModel::New(withWallBarriers(vd.subDict("smoothing")));
         // The momentum source is spread like the void fraction unless it
         // has its own kernel (diffusion-based coarse graining, Sun and Xiao
         // 2015, spreads the exchange over several d_p)
         if (vd.found("sourceSmoothing"))
         {
-            sourceSmoothing_ =
-                smoothingModel::New(vd.subDict("sourceSmoothing"));
+            sourceSmoothing_ = smoothingModel::New
+            (
+                withWallBarriers(vd.subDict("sourceSmoothing"))
+            );
         }
         bounded_ = vd.get<bool>("bounded");
         smoothSources_ = vd.getOrDefault<bool>("smoothSources", true);

@@ -255,6 +255,10 @@ class demCoupling
     // Private Member Functions
 
         //- Void fraction from the current particle cells
+        //- The smoothing dictionary with its barriers given by a DEM wall
+        //  ('wall <name>') replaced by that wall's plane
+        dictionary withWallBarriers(const dictionary& smoothingDict) const;
+
         void updateVoidFraction();
 
         //- Read the forces dictionary

@@ -262,6 +262,13 @@ class System {
   const Timings& timings() const;
   /// Number of walls added.
   int wallCount() const;
+  /// The plane walls (name, a point, the unit normal into the particles' side), in the order
+  /// added: the coupling finds the floating wall the bed rests on by its name.
+  struct PlaneWall {
+    std::string name;
+    Vec3 point, normal;
+  };
+  std::vector<PlaneWall> planeWalls() const;
   const Stats& stats() const;
   const Settings& settings() const;
 
@@ -274,8 +281,8 @@ class System {
   /// Exact binary restart: a restarted run continues bit-identically.
   void writeRestart(const std::string& path) const;
   static System readRestart(const std::string& path);
-  /// VTK PolyData of the particles (id, diameter, velocity, angular velocity,
-  /// force, contact count), readable by ParaView and python3-vtk9.
+  /// VTK PolyData of the particles (id, diameter, density, velocity, angular
+  /// velocity, force, contact count, material), readable by ParaView and python3-vtk9.
   void writeVtp(const std::string& path) const;
 
  private:
@@ -288,6 +295,7 @@ struct ParticleTable {
   std::vector<double> r;
   std::vector<Vec3> x, v, w, f;
   std::vector<int> contactCount, material;
+  std::vector<double> density;  ///< kg/m3, the particle's material density
 };
 
 /// The particles of a table as VTK PolyData (the format of System::writeVtp).

@@ -6,7 +6,7 @@ Class
 
 Description
     Rong et al. (2013) drag as coded in the paper's software
-    (paper eqs. 25, 26, 28; NOTES.md):
+    (paper eqs. 25, 26, 28):
 
         beta = 1/2 C_D0 (pi d^2/4) rho_f |u - v| eps^(2 - chi)
         chi  = 2.65 (eps + 1)

@@ -17,7 +17,7 @@ Description
     The constant: Saffman, J. Fluid Mech. 22 (1965) 385-400, gives the lift
     6.46/4 mu d^2 |u - v| |w|^1/2/nu^1/2 = 1.615 ...; Mei, Int. J. Multiphase
     Flow 18 (1992) 145-147, keeps it.  The paper's eq. 31 prints 1.161, a
-    misprint (see shared/reference/NOTES.md).
+    misprint (the paper's code uses 1.615).
 
     Needs the vorticity field (computed only when this model is active).
 
