@@ -172,7 +172,8 @@ int System::addMaterial(const Material& mt) {
     throw Error("material '" + mt.name + "': Young's modulus must be > 0, got " +
                 fmt(mt.youngsModulus));
   if (!(mt.density >= 0))
-    throw Error("material '" + mt.name + "': density must be >= 0, got " + fmt(mt.density));
+    throw Error("material '" + mt.name + "': density must be > 0 (or 0 for a wall-only material), got " +
+                fmt(mt.density));
   if (!(mt.poissonRatio > -1 && mt.poissonRatio < 0.5))
     throw Error("material '" + mt.name + "': Poisson ratio must be in (-1, 0.5), got " +
                 fmt(mt.poissonRatio));

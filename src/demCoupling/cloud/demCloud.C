@@ -64,9 +64,8 @@ void Foam::lsfb::demCloud::readMaterials(const dictionary& dict)
         }
         catch (const dem::Error& err)
         {
-            FatalIOErrorInFunction(md)
-                << "Material " << m.name << ": " << err.what()
-                << exit(FatalIOError);
+            // (libdem's message names the material and the entry)
+            FatalIOErrorInFunction(md) << err.what() << exit(FatalIOError);
         }
     }
 }
@@ -328,11 +327,39 @@ void Foam::lsfb::demCloud::insert(const dictionary& dict)
 {
     const label n = dict.get<label>("number");
     const scalar d = dict.get<scalar>("diameter");
+    if (n <= 0 || !(d > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << (n <= 0 ? "number" : "diameter") << " must be > 0, got "
+            << (n <= 0 ? scalar(n) : d) << (n <= 0 ? "" : " m")
+            << exit(FatalIOError);
+    }
     const word matName(dict.get<word>("material"));
     const label seed = dict.get<label>("seed");
     const vector v0(dict.getOrDefault<vector>("velocity", Zero));
     const dictionary& rd = dict.subDict("region");
     const word rtype(rd.get<word>("type"));
+
+    // The region must lie inside the mesh (checked before anything is
+    // inserted or settled: a particle outside it has no fluid cell)
+    const auto checkInsideMesh = [&](const point& lo, const point& hi)
+    {
+        const boundBox& bb = mesh_.bounds();
+        const scalar tol = 1e-9*mag(bb.span());
+        if
+        (
+            lo.x() < bb.min().x() - tol || lo.y() < bb.min().y() - tol
+         || lo.z() < bb.min().z() - tol || hi.x() > bb.max().x() + tol
+         || hi.y() > bb.max().y() + tol || hi.z() > bb.max().z() + tol
+        )
+        {
+            FatalIOErrorInFunction(rd)
+                << "The insertion region (" << rtype << ", extent " << lo
+                << " to " << hi << ") is not inside the mesh (bounds "
+                << bb.min() << " to " << bb.max() << "): its particles would"
+                << " have no fluid cell" << exit(FatalIOError);
+        }
+    };
 
     try
     {
@@ -343,6 +370,7 @@ void Foam::lsfb::demCloud::insert(const dictionary& dict)
             dem::BoxRegion r;
             r.min = toDem(rd.get<vector>("min"));
             r.max = toDem(rd.get<vector>("max"));
+            checkInsideMesh(rd.get<vector>("min"), rd.get<vector>("max"));
             dem::insertParticles
             (
                 *system_, r, n, 0.5*d, mat, std::uint64_t(seed), toDem(v0)
@@ -358,6 +386,11 @@ void Foam::lsfb::demCloud::insert(const dictionary& dict)
             r.radius = rd.get<scalar>("radius");
             r.zMin = rd.get<scalar>("zMin");
             r.zMax = rd.get<scalar>("zMax");
+            checkInsideMesh
+            (
+                point(r.cx - r.radius, r.cy - r.radius, r.zMin),
+                point(r.cx + r.radius, r.cy + r.radius, r.zMax)
+            );
             dem::insertParticles
             (
                 *system_, r, n, 0.5*d, mat, std::uint64_t(seed), toDem(v0)
