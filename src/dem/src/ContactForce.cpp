@@ -12,7 +12,10 @@
  *           reset to -(F_t + gamma_t v_t)/k_t so the spring stays on the Coulomb cone)
  *   M_t,i = R_i n x F_t,i,  M_t,j = R_j n x F_t,i             (eq. 6)
  *   M_r,i = -mu_r k_n dn R* w_r/|w_r| = -M_r,j                (eq. 7)
- * k_n, k_t, gamma_n, gamma_t from Table 1 (see makePairConstants in System.cpp).
+ * k_n, k_t, gamma_n, gamma_t from Table 1 (see makePairConstants in System.cpp). The law is
+ * written once as scalar code, law::hertzMindlin in ContactLaw.hpp (used by the walls); the
+ * vectorised block kernel below is checked against it contact by contact (test_contact,
+ * ContactLaw.BlockKernelEqualsScalarLaw): change both together.
  *
  * Eq. (7) as printed uses |f_ct|; LIGGGHTS' rolling_friction cdt and Lethe use the normal
  * force, and so do we: the elastic normal force k_n dn (as cdt), and w_r = w_i - w_j projected
@@ -33,6 +36,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "ContactLaw.hpp"
 #include "SystemImpl.hpp"
 
 namespace dem {
@@ -328,6 +332,55 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
 }
 
 }  // namespace
+
+void evaluateContactBlock(int n, double dt, const double* x, const double* v, const double* w,
+                          const int* ci, const int* cj, const double* h,
+                          const double* constants, const double* ri, const double* rj,
+                          const double* mStar, bool uniform, bool rolling, double* force,
+                          double* torqueI, double* torqueJ, double* history, double* touch) {
+  auto in = std::make_unique<BlockIn>();
+  auto out = std::make_unique<BlockOut>();
+  const double* k0 = constants;
+  const UniformPair up{ri[0] + rj[0], ri[0] * rj[0] / (ri[0] + rj[0]), mStar[0], ri[0], rj[0],
+                       k0[0], k0[1], k0[2], k0[3], k0[4], k0[5]};
+  for (int e0 = 0; e0 < n; e0 += kBlock) {
+    const int nc = std::min(kBlock, n - e0);
+    for (int c = 0; c < nc; ++c) {
+      const int e = e0 + c;
+      const double* k = constants + 6 * e;
+      in->rs[c] = ri[e] + rj[e];
+      in->rStar[c] = ri[e] * rj[e] / (ri[e] + rj[e]);
+      in->mStar[c] = mStar[e];
+      in->ri[c] = ri[e];
+      in->rj[c] = rj[e];
+      in->kn[c] = k[0];
+      in->kt[c] = k[1];
+      in->gn[c] = k[2];
+      in->gt[c] = k[3];
+      in->mus[c] = k[4];
+      in->mur[c] = k[5];
+    }
+    const BlockSource src{x, v, w, ci + e0, cj + e0, h + 3 * e0};
+    if (uniform)
+      (rolling ? lawUniformRolling : lawUniform)(nc, dt, src, in.get(), up, out.get());
+    else
+      (rolling ? lawPerPairRolling : lawPerPair)(nc, dt, src, in.get(), up, out.get());
+    for (int c = 0; c < nc; ++c) {
+      const int e3 = 3 * (e0 + c);
+      const double f[3] = {out->fx[c], out->fy[c], out->fz[c]};
+      const double ti[3] = {out->tix[c], out->tiy[c], out->tiz[c]};
+      const double tj[3] = {out->tjx[c], out->tjy[c], out->tjz[c]};
+      const double hh[3] = {out->hx[c], out->hy[c], out->hz[c]};
+      for (int a = 0; a < 3; ++a) {
+        force[e3 + a] = f[a];
+        torqueI[e3 + a] = ti[a];
+        torqueJ[e3 + a] = tj[a];
+        history[e3 + a] = hh[a];
+      }
+      touch[e0 + c] = out->touch[c];
+    }
+  }
+}
 
 void SystemImpl::pairRange(int range, double dt, std::size_t& contacts, double& maxOv) {
   contacts = 0;

@@ -3,8 +3,8 @@
  * @brief Walls (plane with optional bounds, inside of a finite vertical cylinder, triangulated
  *        STL surface) and the particle-wall contact law.
  *
- * A particle-wall contact uses the same Hertz-Mindlin law as a pair (ContactForce.cpp, eqs. 4-7,
- * Table 1) with the wall's own material in the mixing rules, R* = R_particle, m* = m_particle and
+ * A particle-wall contact uses the same Hertz-Mindlin law as a pair (law::hertzMindlin,
+ * ContactLaw.hpp, eqs. 4-7, Table 1) with the wall's own material in the mixing rules, R* = R_particle, m* = m_particle and
  * a wall at rest. The tangential overlap is stored per particle per wall. An STL wall gives at
  * most one contact per particle: the closest point of the surface (no double counting at edges
  * and vertices); it is two-sided. Each thread handles the near-list entries of its own row range
@@ -19,6 +19,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "ContactLaw.hpp"
 #include "SystemImpl.hpp"
 
 namespace dem {
@@ -101,30 +102,13 @@ void wallKernel(SystemImpl& s, Wall& wl, int k0, int k1, double dt, std::size_t&
     const PairConstants& pc = table[s.mat[i] * nm + wl.material];
     const double ri = s.r[i], mi = s.m[i];
     const Vec3 u = s.v[i] + (ri * s.w[i]).cross(n);  // contact-point velocity, wall at rest
-    const double vn = u.dot(n);
-    const Vec3 vt = u - vn * n;
-    const double sq = std::sqrt(ri * dn);
-    const double q = std::sqrt(mi * sq);
-    const double kn = pc.knFactor * sq, kt = pc.ktFactor * sq;
-    const double gn = pc.gnFactor * q, gt = pc.gtFactor * q;
-    const double fnMag = kn * dn + gn * vn;
-    h = h - h.dot(n) * n + vt * dt;
-    Vec3 ft = -kt * h - gt * vt;
-    const double lim = pc.muS * std::fabs(fnMag);
-    const double ft2 = ft.squaredNorm();
-    if (ft2 > lim * lim) {
-      ft *= lim / std::sqrt(ft2);
-      h = -(ft + gt * vt) / kt;
-    }
-    s.f[i] += -fnMag * n + ft;
-    Vec3 torque = ri * n.cross(ft);
-    if (kRolling) {
-      Vec3 wr = s.w[i];
-      wr -= wr.dot(n) * n;
-      const double wm = wr.norm();
-      if (wm > 0) torque -= (pc.muR * kn * dn * ri / wm) * wr;
-    }
-    s.t[i] += torque;
+    // the law of ContactLaw.hpp with R* = R_i, m* = m_i and the wall at rest
+    const law::ContactResult c =
+        law::hertzMindlin(pc.knFactor, pc.ktFactor, pc.gnFactor, pc.gtFactor, pc.muS, pc.muR, ri,
+                          mi, ri, 0.0, dn, n, u, s.w[i], h, dt, kRolling);
+    h = c.history;
+    s.f[i] += c.force;
+    s.t[i] += c.torqueI;
     ++s.contactCount[i];
     ++cnt;
     mo = std::max(mo, dn / (2 * ri));
