@@ -562,18 +562,16 @@ Foam::lsfb::demCoupling::demCoupling
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::lsfb::demCoupling::evolve
+Foam::lsfb::fluidData Foam::lsfb::demCoupling::fluidAtStep
 (
     const volVectorField& U,
-    const volScalarField& p
-)
+    const volScalarField& p,
+    fluidFields& fields
+) const
 {
-    using clock = std::chrono::steady_clock;
-    const auto t0 = clock::now();
-
+    // Step 1 of evolve: the fluid data, with only the fields the active
+    // forces need (held in `fields` for the step)
     const scalar dt = mesh_.time().deltaTValue();
-
-    // 1. Fluid data: only the fields the active forces need
     fluidData fluid;
     fluid.rho = rho_;
     fluid.mu = rho_*nu_.value();
@@ -582,37 +580,50 @@ void Foam::lsfb::demCoupling::evolve
     fluid.U = &U;
     fluid.eps = &eps_;
 
-    tmp<volVectorField> gradP, gradEps, vorticity, divTau, DUDt;
     if (needGradP_)
     {
-        gradP = fvc::grad(p);
-        correctBarrierGradient(p, gradP.ref());
-        fluid.gradP = &gradP();
+        fields.gradP = fvc::grad(p);
+        correctBarrierGradient(p, fields.gradP.ref());
+        fluid.gradP = &fields.gradP();
     }
     if (needGradEps_)
     {
-        gradEps = fvc::grad(eps_);
-        correctBarrierGradient(eps_, gradEps.ref());
-        fluid.gradEps = &gradEps();
+        fields.gradEps = fvc::grad(eps_);
+        correctBarrierGradient(eps_, fields.gradEps.ref());
+        fluid.gradEps = &fields.gradEps();
     }
     if (needVorticity_)
     {
-        vorticity = fvc::curl(U);
-        fluid.vorticity = &vorticity();
+        fields.vorticity = fvc::curl(U);
+        fluid.vorticity = &fields.vorticity();
     }
     if (needDivTau_)
     {
-        divTau =
+        fields.divTau =
             fvc::laplacian(nu_, U) + fvc::div(nu_*dev2(T(fvc::grad(U))));
-        fluid.divTau = &divTau();
+        fluid.divTau = &fields.divTau();
     }
     if (needDUDt_)
     {
-        DUDt = fvc::ddt(U) + (U & fvc::grad(U));
-        fluid.DUDt = &DUDt();
+        fields.DUDt = fvc::ddt(U) + (U & fvc::grad(U));
+        fluid.DUDt = &fields.DUDt();
     }
 
-    // 2. Forces on the particles
+    return fluid;
+}
+
+
+void Foam::lsfb::demCoupling::particleForces
+(
+    const volVectorField& U,
+    const fluidData& fluid
+)
+{
+    // Step 2 of evolve: the forces on the particles from the fluid at
+    // their cells (or interpolated to their centres), handed to the DEM
+    // (external force, implicit drag coefficient, fluid velocity), and
+    // what the fluid's reaction needs after the sub-steps, kept by the DEM
+    // with each particle
     dem::System& sys = cloud_.system();
     const label n = cloud_.size();
     const labelList& cells = cloud_.cells();
@@ -644,7 +655,7 @@ void Foam::lsfb::demCoupling::evolve
         epsInterp.reset(new interpolationCellPoint<scalar>(eps_));
         if (needVorticity_)
         {
-            wInterp.reset(new interpolationCellPoint<vector>(vorticity()));
+            wInterp.reset(new interpolationCellPoint<vector>(*fluid.vorticity));
         }
     }
     const std::vector<dem::Vec3>& pos = sys.positions();
@@ -676,7 +687,7 @@ void Foam::lsfb::demCoupling::evolve
             ps.eps = epsI[ps.celli];
             if (needVorticity_)
             {
-                ps.vorticity = vorticity()[ps.celli];
+                ps.vorticity = (*fluid.vorticity)[ps.celli];
             }
         }
         ps.Ur = ps.Uf - ps.v;
@@ -717,19 +728,16 @@ void Foam::lsfb::demCoupling::evolve
     }
     recordsValid_ = true;
 
-    const auto t1 = clock::now();
+}
 
-    // 3. DEM sub-steps
-    cloud_.advance(dt);
 
-    const auto t2 = clock::now();
-
-    // 4. Relocate, void fraction at the new positions
-    cloud_.locate();
-    updateVoidFraction();
-
-    // 5. Particle -> fluid momentum source, in the cell where each force
-    //    was evaluated, with the particle velocity at the end of the step
+void Foam::lsfb::demCoupling::particleToFluidSource()
+{
+    // Step 5 of evolve: the particle -> fluid momentum source, in the cell
+    // where each force was evaluated, with the particle velocity at the end
+    // of the step
+    const dem::System& sys = cloud_.system();
+    const label me = Pstream::myProcNo();
     scalarField& K = Ksp_.primitiveFieldRef();
     vectorField& F = Fexp_.primitiveFieldRef();
     vectorField& Fpf = Fpf_.primitiveFieldRef();
@@ -797,6 +805,39 @@ void Foam::lsfb::demCoupling::evolve
     }
     Ksp_.correctBoundaryConditions();
     Fpf_.correctBoundaryConditions();
+
+}
+
+
+void Foam::lsfb::demCoupling::evolve
+(
+    const volVectorField& U,
+    const volScalarField& p
+)
+{
+    using clock = std::chrono::steady_clock;
+    const auto t0 = clock::now();
+
+    // 1. Fluid data: only the fields the active forces need
+    fluidFields fields;
+    const fluidData fluid(fluidAtStep(U, p, fields));
+
+    // 2. Forces on the particles (and the records of the fluid's reaction)
+    particleForces(U, fluid);
+
+    const auto t1 = clock::now();
+
+    // 3. DEM sub-steps
+    cloud_.advance(mesh_.time().deltaTValue());
+
+    const auto t2 = clock::now();
+
+    // 4. Relocate, void fraction at the new positions
+    cloud_.locate();
+    updateVoidFraction();
+
+    // 5. Particle -> fluid momentum source
+    particleToFluidSource();
 
     const auto t3 = clock::now();
 

@@ -261,6 +261,27 @@ class demCoupling
 
         void updateVoidFraction();
 
+        //- The fields derived from the fluid for one coupling step (only
+        //  those the active forces need are computed)
+        struct fluidFields
+        {
+            tmp<volVectorField> gradP, gradEps, vorticity, divTau, DUDt;
+        };
+
+        //- Steps of evolve (see there): the fluid data of the step,
+        fluidData fluidAtStep
+        (
+            const volVectorField& U,
+            const volScalarField& p,
+            fluidFields& fields
+        ) const;
+
+        //- the forces on the particles,
+        void particleForces(const volVectorField& U, const fluidData& fluid);
+
+        //- the particle -> fluid momentum source after the DEM sub-steps
+        void particleToFluidSource();
+
         //- Read the forces dictionary
         void readForces(const dictionary& dict);
 
