@@ -784,6 +784,9 @@ Foam::lsfb::demCloud::demCloud(const fvMesh& mesh, const vector& g)
         reduce(rMax, maxOp<scalar>());
         const scalar reach = 2*rMax*(1 + system_->settings().skinFraction);
         decomposition_ = std::make_shared<foamDecomposition>(mesh, reach);
+        // until the particles are located: a particle outside the polygonal
+        // wall lies at most about a radius outside its cell's box
+        decomposition_->setMargin(rMax);
         try
         {
             system_->setDecomposition(decomposition_);
@@ -949,6 +952,7 @@ void Foam::lsfb::demCloud::locate(const bool fatalIO)
     nSnapped_ = 0;
     label firstSnapped = -1;
     label lastCell = -1;
+    scalar outside = 0;     // largest distance of a snapped particle from its cell's box
 
     for (label i = 0; i < n; ++i)
     {
@@ -983,9 +987,26 @@ void Foam::lsfb::demCloud::locate(const bool fatalIO)
                 firstSnapped = i;
             }
             ++nSnapped_;
+            if (decomposition_)
+            {
+                const boundBox cb
+                (
+                    mesh_.cells()[c].points(mesh_.faces(), mesh_.points()),
+                    false
+                );
+                outside = max(outside, mag(p - cb.nearest(p)));
+            }
         }
         cells_[i] = c;
         lastCell = c;
+    }
+
+    if (decomposition_)
+    {
+        // -parallel: the ghost test measures distances to the ranks' cell
+        // boxes; it must also reach the particles outside their cells (with
+        // room for a coupling step's motion, ~0.1 mm in these beds)
+        decomposition_->setMargin(outside + 0.25*dMax_);
     }
 
     if (nSnapped_)

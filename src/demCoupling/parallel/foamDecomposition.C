@@ -74,6 +74,8 @@ Foam::lsfb::foamDecomposition::foamDecomposition
     nz_(0),
     binStart_(),
     binRanks_(),
+    binBoxes_(),
+    margin_(0),
     binCell_(),
     tag_(UPstream::msgType() + 17)
 {
@@ -100,9 +102,12 @@ Foam::lsfb::foamDecomposition::foamDecomposition
     const label nBin = nx_*ny_*nz_;
 
     // The bins this rank's cells overlap (cell bounding boxes), with one
-    // cell each to start a walk from
+    // cell each to start a walk from, and the box of this rank's cells
+    // within each of them
     binCell_.setSize(nBin, -1);
     DynamicList<label> mine;
+    DynamicList<boundBox> mineBoxes;
+    labelList mineIndex(nBin, -1);
     {
         const pointField& pts = mesh.points();
         const faceList& faces = mesh.faces();
@@ -117,20 +122,40 @@ Foam::lsfb::foamDecomposition::foamDecomposition
                     for (label i = lo.x(); i <= hi.x(); ++i)
                     {
                         const label b = (k*ny_ + j)*nx_ + i;
+                        const point lo0
+                        (
+                            origin_.x() + i*h_, origin_.y() + j*h_,
+                            origin_.z() + k*h_
+                        );
+                        const boundBox clipped
+                        (
+                            Foam::max(bb.min(), lo0),
+                            Foam::min(bb.max(), lo0 + vector::one*h_)
+                        );
                         if (binCell_[b] < 0)
                         {
                             binCell_[b] = c;
+                            mineIndex[b] = mine.size();
                             mine.append(b);
+                            mineBoxes.append(clipped);
+                        }
+                        else
+                        {
+                            mineBoxes[mineIndex[b]].add(clipped);
                         }
                     }
         }
     }
 
-    // Every rank's bins to every rank (once, at start-up)
+    // Every rank's bins and boxes to every rank (once, at start-up)
     List<labelList> all(Pstream::nProcs());
     all[rank_] = mine;
     Pstream::gatherList(all);
     Pstream::scatterList(all);
+    List<List<boundBox>> allBoxes(Pstream::nProcs());
+    allBoxes[rank_] = mineBoxes;
+    Pstream::gatherList(allBoxes);
+    Pstream::scatterList(allBoxes);
 
     labelList count(nBin + 1, 0);
     forAll(all, r)
@@ -146,11 +171,14 @@ Foam::lsfb::foamDecomposition::foamDecomposition
     }
     binStart_ = count;
     binRanks_.setSize(binStart_[nBin]);
+    binBoxes_.setSize(binStart_[nBin]);
     labelList fill(SubList<label>(binStart_, nBin));
     forAll(all, r)      // in rank order: each bin's list is sorted
     {
-        for (const label b : all[r])
+        forAll(all[r], e)
         {
+            const label b = all[r][e];
+            binBoxes_[fill[b]] = allBoxes[r][e];
             binRanks_[fill[b]++] = r;
         }
     }
@@ -220,8 +248,13 @@ void Foam::lsfb::foamDecomposition::ranksNear
     std::vector<int>& ranks
 ) const
 {
+    // A rank needs the particle when its cells come within `range` (plus
+    // the margin of particles outside their cells): the distance to the box
+    // of its cells within each bin, not to the whole bin (that sent twice
+    // the ghosts needed: validation/parallelScaling)
     const point p(x[0], x[1], x[2]);
-    const boundBox bb(p - vector::one*range, p + vector::one*range);
+    const scalar reach = range + margin_;
+    const boundBox bb(p - vector::one*reach, p + vector::one*reach);
     labelVector lo, hi;
     binRange(bb, lo, hi);
     const std::size_t first = ranks.size();
@@ -235,15 +268,36 @@ void Foam::lsfb::foamDecomposition::ranksNear
                     const int r = int(binRanks_[e]);
                     if
                     (
-                        r != rank_
-                     && std::find(ranks.begin() + first, ranks.end(), r)
-                     == ranks.end()
+                        r == rank_
+                     || std::find(ranks.begin() + first, ranks.end(), r)
+                     != ranks.end()
                     )
+                    {
+                        continue;
+                    }
+                    const boundBox& box = binBoxes_[e];
+                    scalar d2 = 0;
+                    for (direction d = 0; d < 3; ++d)
+                    {
+                        const scalar out = Foam::max
+                        (
+                            Foam::max(box.min()[d] - p[d], p[d] - box.max()[d]),
+                            scalar(0)
+                        );
+                        d2 += out*out;
+                    }
+                    if (d2 <= reach*reach)
                     {
                         ranks.push_back(r);
                     }
                 }
             }
+}
+
+
+void Foam::lsfb::foamDecomposition::setMargin(const scalar m)
+{
+    margin_ = returnReduce(m, maxOp<scalar>());
 }
 
 

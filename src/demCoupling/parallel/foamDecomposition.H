@@ -62,6 +62,15 @@ class foamDecomposition
         labelList binStart_;
         labelList binRanks_;
 
+        //- Per CSR entry: the box of that rank's cells within the bin (the
+        //  union of their bounding boxes clipped to it), for the distance
+        //  test of ranksNear
+        List<boundBox> binBoxes_;
+
+        //- How far an owned particle may lie outside its cell's box (one
+        //  outside the polygonal wall, attached to the nearest cell) [m]
+        scalar margin_;
+
         //- A local cell overlapping each bin (-1: none): start of the walk
         labelList binCell_;
 
@@ -121,6 +130,11 @@ public:
 
 
     // Access
+
+        //- The largest distance of an owned particle from its cell's
+        //  bounding box, over every rank (collective; the ghost test adds it)
+        void setMargin(const scalar m);
+        scalar margin() const { return margin_; }
 
         //- Bin size [m] and the number of bins
         scalar binSize() const { return h_; }
