@@ -63,7 +63,7 @@ Foam::lsfb::demCloud::demCloud(const fvMesh& mesh, const vector& g)
     dMax_(0),
     dMean_(0)
 {
-    checkInput(dict_);
+    checkInput(dict_, mesh);
 
     if (!dict_.readIfPresent("timeStep", timeStep_) || timeStep_ <= 0)
     {

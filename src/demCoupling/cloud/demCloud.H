@@ -120,7 +120,7 @@ class demCloud
         void readMaterials(const dictionary& dict);
 
         //- Every entry of demProperties known (before any work)
-        static void checkInput(const dictionary& dict);
+        static void checkInput(const dictionary& dict, const fvMesh& mesh);
 
         //- Read pair properties (optional)
         void readPairs(const dictionary& dict);

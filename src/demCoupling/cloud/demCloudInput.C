@@ -5,6 +5,8 @@
 
 #include "demCloud.H"
 #include "demCloudVectors.H"
+#include "demWall.H"
+#include "insertionRegion.H"
 #include "walkToCell.H"
 #include "checkKeywords.H"
 #include "dem/Insertion.hpp"
@@ -55,7 +57,11 @@ void Foam::lsfb::demCloud::readMaterials(const dictionary& dict)
 }
 
 
-void Foam::lsfb::demCloud::checkInput(const dictionary& dict)
+void Foam::lsfb::demCloud::checkInput
+(
+    const dictionary& dict,
+    const fvMesh& mesh
+)
 {
     checkKeywords
     (
@@ -109,14 +115,22 @@ void Foam::lsfb::demCloud::checkInput(const dictionary& dict)
             "materials", "restitution", "slidingFriction", "rollingFriction"
         })
     );
-    each
-    (
-        dict.findDict("walls"),
+    // each wall and the insertion region are built once here, so their
+    // types check their own entries (and values) before any work
+    const dictionary* wallsDict = dict.findDict("walls");
+    if (wallsDict)
+    {
+        for (const entry& e : *wallsDict)
         {
-            "type", "material", "point", "normal", "halfExtent", "centre",
-            "radius", "zMin", "zMax", "file"
+            if (e.isDict())
+            {
+                demWall::New
+                (
+                    e.keyword(), e.dict(), mesh.bounds(), mesh.time().path()
+                );
+            }
         }
-    );
+    }
     const dictionary* pd = dict.findDict("particles");
     if (pd)
     {
@@ -135,17 +149,18 @@ void Foam::lsfb::demCloud::checkInput(const dictionary& dict)
             const dictionary* rd = id->findDict("region");
             if (rd)
             {
-                checkKeywords
-                (
-                    *rd, {"type", "min", "max", "centre", "radius", "zMin", "zMax"}
-                );
+                insertionRegion::New(*rd, mesh.bounds());
             }
             const dictionary* st = id->findDict("settle");
             if (st)
             {
                 checkKeywords
                 (
-                    *st, {"timeStep", "maxTime", "checkInterval", "dampingTime"}
+                    *st,
+                    {
+                        "timeStep", "maxTime", "checkInterval", "dampingTime",
+                        "kineticEnergyPerParticle"
+                    }
                 );
             }
         }
@@ -189,8 +204,6 @@ void Foam::lsfb::demCloud::readPairs(const dictionary& dict)
 
 void Foam::lsfb::demCloud::readWalls(const dictionary& dict)
 {
-    const boundBox& bb = mesh_.bounds();
-
     for (const entry& e : dict)
     {
         if (!e.isDict())
@@ -201,101 +214,14 @@ void Foam::lsfb::demCloud::readWalls(const dictionary& dict)
         }
         const dictionary& wd = e.dict();
         const word name(e.keyword());
-        const word type(wd.get<word>("type"));
-
+        // the wall type (demWall family, walls/demWalls.C) reads its entries
+        const autoPtr<demWall> wall
+        (
+            demWall::New(name, wd, mesh_.bounds(), mesh_.time().path())
+        );
         try
         {
-            const int mat =
-                system_->materialIndex(wd.get<word>("material"));
-
-            if (type == "plane")
-            {
-                const vector point(wd.get<vector>("point"));
-                vector normal(wd.get<vector>("normal"));
-                if (mag(normal) < VSMALL)
-                {
-                    FatalIOErrorInFunction(wd)
-                        << "Wall " << name << ": zero 'normal'"
-                        << exit(FatalIOError);
-                }
-                normal /= mag(normal);
-                const scalar halfExtent =
-                    wd.getOrDefault<scalar>("halfExtent", 0);
-                system_->addPlaneWall
-                (
-                    toDem(point), toDem(normal), mat, halfExtent, name
-                );
-            }
-            else if (type == "cylinder")
-            {
-                // Centre, radius and extent default to the mesh bounds
-                const vector c(wd.getOrDefault<vector>("centre", bb.centre()));
-                scalar radius = 0;
-                if (!wd.readIfPresent("radius", radius))
-                {
-                    const vector span(bb.span());
-                    if (mag(span.x() - span.y()) > 0.01*span.x())
-                    {
-                        FatalIOErrorInFunction(wd)
-                            << "Wall " << name << ": the mesh bounds are"
-                            << " not round (span " << span << "); give"
-                            << " 'radius'" << exit(FatalIOError);
-                    }
-                    radius = 0.25*(span.x() + span.y());
-                }
-                const scalar zMin =
-                    wd.getOrDefault<scalar>("zMin", bb.min().z());
-                const scalar zMax =
-                    wd.getOrDefault<scalar>("zMax", bb.max().z());
-                system_->addCylinderWall
-                (
-                    c.x(), c.y(), radius, zMin, zMax, mat, name
-                );
-                Info<< "    wall " << name << ": cylinder centre ("
-                    << c.x() << ' ' << c.y() << ") radius " << radius
-                    << " z " << zMin << " .. " << zMax << nl;
-            }
-            else if (type == "box")
-            {
-                // The four vertical planes of the mesh bounding box
-                const point& lo = bb.min();
-                const point& hi = bb.max();
-                system_->addPlaneWall
-                (
-                    toDem(lo), dem::Vec3(1, 0, 0), mat, 0, name + "_x0"
-                );
-                system_->addPlaneWall
-                (
-                    toDem(hi), dem::Vec3(-1, 0, 0), mat, 0, name + "_x1"
-                );
-                system_->addPlaneWall
-                (
-                    toDem(lo), dem::Vec3(0, 1, 0), mat, 0, name + "_y0"
-                );
-                system_->addPlaneWall
-                (
-                    toDem(hi), dem::Vec3(0, -1, 0), mat, 0, name + "_y1"
-                );
-                Info<< "    wall " << name << ": box sides " << lo << " "
-                    << hi << nl;
-            }
-            else if (type == "stl")
-            {
-                fileName f(wd.get<fileName>("file"));
-                f.expand();
-                if (!f.isAbsolute())
-                {
-                    f = mesh_.time().path()/f;
-                }
-                system_->addStlWall(f, mat, name);
-            }
-            else
-            {
-                FatalIOErrorInFunction(wd)
-                    << "Wall " << name << ": unknown type " << type << nl
-                    << "Valid wall types are: (box cylinder plane stl)"
-                    << exit(FatalIOError);
-            }
+            wall->add(*system_, system_->materialIndex(wd.get<word>("material")));
         }
         catch (const dem::Error& err)
         {
@@ -322,71 +248,17 @@ void Foam::lsfb::demCloud::insert(const dictionary& dict)
     const label seed = dict.get<label>("seed");
     const vector v0(dict.getOrDefault<vector>("velocity", Zero));
     const dictionary& rd = dict.subDict("region");
-    const word rtype(rd.get<word>("type"));
-
-    // The region must lie inside the mesh (checked before anything is
-    // inserted or settled: a particle outside it has no fluid cell)
-    const auto checkInsideMesh = [&](const point& lo, const point& hi)
-    {
-        const boundBox& bb = mesh_.bounds();
-        const scalar tol = 1e-9*mag(bb.span());
-        if
-        (
-            lo.x() < bb.min().x() - tol || lo.y() < bb.min().y() - tol
-         || lo.z() < bb.min().z() - tol || hi.x() > bb.max().x() + tol
-         || hi.y() > bb.max().y() + tol || hi.z() > bb.max().z() + tol
-        )
-        {
-            FatalIOErrorInFunction(rd)
-                << "The insertion region (" << rtype << ", extent " << lo
-                << " to " << hi << ") is not inside the mesh (bounds "
-                << bb.min() << " to " << bb.max() << "): its particles would"
-                << " have no fluid cell" << exit(FatalIOError);
-        }
-    };
 
     try
     {
         const int mat = system_->materialIndex(matName);
-
-        if (rtype == "box")
-        {
-            dem::BoxRegion r;
-            r.min = toDem(rd.get<vector>("min"));
-            r.max = toDem(rd.get<vector>("max"));
-            checkInsideMesh(rd.get<vector>("min"), rd.get<vector>("max"));
-            dem::insertParticles
-            (
-                *system_, r, n, 0.5*d, mat, std::uint64_t(seed), toDem(v0)
-            );
-        }
-        else if (rtype == "cylinder")
-        {
-            const boundBox& bb = mesh_.bounds();
-            dem::CylinderRegion r;
-            const vector c(rd.getOrDefault<vector>("centre", bb.centre()));
-            r.cx = c.x();
-            r.cy = c.y();
-            r.radius = rd.get<scalar>("radius");
-            r.zMin = rd.get<scalar>("zMin");
-            r.zMax = rd.get<scalar>("zMax");
-            checkInsideMesh
-            (
-                point(r.cx - r.radius, r.cy - r.radius, r.zMin),
-                point(r.cx + r.radius, r.cy + r.radius, r.zMax)
-            );
-            dem::insertParticles
-            (
-                *system_, r, n, 0.5*d, mat, std::uint64_t(seed), toDem(v0)
-            );
-        }
-        else
-        {
-            FatalIOErrorInFunction(rd)
-                << "Unknown region type " << rtype << nl
-                << "Valid region types are: (box cylinder)"
-                << exit(FatalIOError);
-        }
+        // the region type (insertionRegion family, insertion/
+        // insertionRegions.C) checks its entries and that it lies inside
+        // the mesh
+        insertionRegion::New(rd, mesh_.bounds())->insert
+        (
+            *system_, n, 0.5*d, mat, std::uint64_t(seed), v0
+        );
     }
     catch (const dem::Error& err)
     {
