@@ -190,6 +190,12 @@ void SystemImpl::advance(double dtOuter) {
   if (std::fabs(double(nSteps) * dt - dtOuter) > 1e-9 * std::max(dtOuter, dt))
     throw Error("advance: dtOuter = " + std::to_string(dtOuter) +
                 " s is not an integer multiple of the DEM time step " + std::to_string(dt) + " s");
+  {  // each particle's slot now: previousSlots() maps the slots after the advance back to it
+    const std::int64_t me = decomp ? std::int64_t(decomp->rank()) << 32 : 0;
+    origin.resize(size());
+    for (std::size_t i = 0; i < size(); ++i) origin[i] = me | std::int64_t(i);
+    originValid = true;
+  }
   if (nSteps == 0) return;
   if (!setUpChecked) checkSetUp();
   prepareDrag();

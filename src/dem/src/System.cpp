@@ -99,6 +99,7 @@ void SystemImpl::updatePairTable() {
 
 void SystemImpl::addParticleSlot(const Vec3& pos, const Vec3& vel, double radius, int material,
                                  std::int64_t pid) {
+  originValid = false;  // a slot that no advance() has seen
   const double rho = materials[material].density;
   const double mass = rho * 4.0 / 3.0 * kPi * radius * radius * radius;
   // own particles come before the ghosts: the ghosts go (the lists are rebuilt, with them)
@@ -303,6 +304,16 @@ std::vector<Vec3>& System::externalForces() { return impl_->fExt; }
 std::vector<Vec3>& System::externalTorques() { return impl_->tExt; }
 std::vector<double>& System::dragCoefficients() { return impl_->beta; }
 std::vector<Vec3>& System::fluidVelocities() { return impl_->uFluid; }
+std::vector<int> System::previousSlots() const {
+  const SystemImpl& s = *impl_;
+  if (!s.originValid) return {};
+  const std::int64_t me = s.decomp ? std::int64_t(s.decomp->rank()) : 0;
+  const std::size_t n = s.origin.size() < s.owned() ? s.origin.size() : s.owned();
+  std::vector<int> prev(n);
+  for (std::size_t i = 0; i < n; ++i)
+    prev[i] = (s.origin[i] >> 32) == me ? int(s.origin[i] & 0xffffffff) : -1;
+  return prev;
+}
 std::vector<ParticleMemory>& System::memory() { return impl_->memory; }
 const std::vector<ParticleMemory>& System::memory() const { return impl_->memory; }
 const std::vector<Vec3>& System::dragForces() const { return impl_->dragForce; }

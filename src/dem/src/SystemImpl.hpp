@@ -112,6 +112,10 @@ class SystemImpl {
   std::vector<Vec3> uFluid;         ///< fluid velocity for the implicit drag
   std::vector<Vec3> dragForce;      ///< mean drag force applied over the last advance()
   std::vector<ParticleMemory> memory;  ///< the caller's per-particle record (opaque here)
+  /// Where each particle was at the start of the last advance(): rank << 32 | slot (permuted
+  /// and migrated with it; System::previousSlots turns it into this rank's slots)
+  std::vector<std::int64_t> origin;
+  bool originValid = false;  ///< origin describes the last advance() (no particle added since)
   std::vector<double> r, m, invM, invI;
   std::vector<std::int64_t> id;
   std::vector<int> mat;
@@ -158,6 +162,7 @@ class SystemImpl {
     vis(dragPhi, kPermute | kMigrate);      // scratch of one advance(), needed by its kicks
     vis(dragPhiFull, kPermute | kMigrate);  // (a migrant arrives in the middle of one)
     vis(memory, kPermute | kMigrate);       // the caller's, valid between two advance()s
+    vis(origin, kPermute | kMigrate);       // set by each advance(), for previousSlots()
     for (auto& wl : walls) vis(wl.history, kPermute | kMigrate | kRestartedWithWall);
   }
   bool hasDrag = false;

@@ -173,3 +173,26 @@ TEST(Vtk, VtpReadBackByPythonVtk) {
   EXPECT_NEAR(vz, s.velocities()[i][2], 1e-8 * (1 + std::fabs(vz)));
   EXPECT_NEAR(z, s.positions()[i][2], 1e-11);
 }
+
+// The caller keeps per-slot data (the coupling: each particle's cell) across the re-orderings
+// inside an advance() through previousSlots(): slot i now held slot prev[i] before it.
+TEST(Reorder, PreviousSlotsMapsTheSlotsBackAcrossAnAdvance) {
+  dem::System s = smallBed(1);
+  EXPECT_TRUE(s.previousSlots().empty());
+  int reordered = 0;
+  for (int k = 0; k < 5; ++k) {
+    const std::vector<std::int64_t> before(s.ids().begin(), s.ids().begin() + s.size());
+    s.advance(200 * 1e-5);  // reorderEvery 3 rebuilds: several re-orderings per call
+    const std::vector<int> prev = s.previousSlots();
+    ASSERT_EQ(prev.size(), s.size());
+    bool moved = false;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      ASSERT_GE(prev[i], 0);
+      ASSERT_LT(std::size_t(prev[i]), before.size());
+      EXPECT_EQ(s.ids()[i], before[prev[i]]) << "slot " << i;
+      moved = moved || prev[i] != int(i);
+    }
+    reordered += moved;
+  }
+  EXPECT_GT(reordered, 0) << "no re-ordering happened: the test proves nothing";
+}

@@ -56,7 +56,6 @@ Foam::lsfb::demCloud::demCloud(const fvMesh& mesh, const vector& g)
     frozen_(dict_.getOrDefault<bool>("frozen", false)),
     nParticles0_(0),
     cells_(),
-    ids_(),
     bedBase_(mesh.bounds().min().z()),
     bedBaseSource_(),
     nSnapped_(0),
@@ -254,7 +253,6 @@ Foam::lsfb::demCloud::demCloud(const fvMesh& mesh, const vector& g)
     nParticles0_ = globalSize();
     updateDiameters();
 
-    ids_.assign(system_->ids().begin(), system_->ids().begin() + size());
     cells_.setSize(size(), -1);
 
     locate(true);
@@ -311,39 +309,32 @@ void Foam::lsfb::demCloud::advance(const scalar dtCFD)
     }
 
     // Storage slots may have been re-ordered (and, -parallel, particles
-    // come and gone): carry each particle's cell along by id, the start of
-    // its next location.  (The coupling's per-particle record travels with
-    // the particle in the DEM itself: dem::System::memory.)
-    const std::vector<std::int64_t>& ids = system_->ids();
-    const std::size_t n = size();
-    if (ids_.size() == n && std::equal(ids_.begin(), ids_.end(), ids.begin()))
+    // come and gone): carry each particle's cell along, the start of its
+    // next location, through the slots libdem reports it had before the
+    // advance.  (The coupling's per-particle record travels with the
+    // particle in the DEM itself: dem::System::memory.)
+    if (frozen_)
     {
-        return;
+        return;     // nothing moved
     }
-    std::unordered_map<std::int64_t, label> slotOfId;
-    slotOfId.reserve(ids_.size());
-    for (std::size_t i = 0; i < ids_.size(); ++i)
-    {
-        slotOfId[ids_[i]] = label(i);
-    }
+    const std::vector<int> prev(system_->previousSlots());
+    const label n = size();
     labelList newCells(n, -1);
-    for (std::size_t i = 0; i < n; ++i)
+    for (label i = 0; i < n; ++i)
     {
-        const auto it = slotOfId.find(ids[i]);
-        if (it != slotOfId.end())
+        if (prev[i] >= 0)
         {
-            newCells[i] = cells_[it->second];
+            newCells[i] = cells_[prev[i]];
         }
         else if (!decomposition_)
         {
             FatalErrorInFunction
-                << "Particle id " << ids[i] << " appeared during the"
-                << " DEM advance" << exit(FatalError);
+                << "Particle id " << system_->ids()[i] << " appeared during"
+                << " the DEM advance" << exit(FatalError);
         }
         // else: arrived from another rank; located from scratch
     }
     cells_.transfer(newCells);
-    ids_.assign(ids.begin(), ids.begin() + n);
 }
 
 

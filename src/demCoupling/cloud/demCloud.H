@@ -87,10 +87,6 @@ class demCloud
         //- Cell of each storage slot
         labelList cells_;
 
-        //- Id of each storage slot at the last location
-        std::vector<std::int64_t> ids_;
-
-
         //- Height of the upward-facing plane wall the bed rests on [m]
         scalar bedBase_;
 

@@ -146,7 +146,6 @@ void Foam::lsfb::demCloud::locate(const bool fatalIO)
             << endl;
     }
 
-    ids_.assign(ids.begin(), ids.begin() + n);
 }
 
 

@@ -221,6 +221,11 @@ class System {
   /// update, so a large beta stays stable. beta = 0 switches it off.
   std::vector<double>& dragCoefficients();
   std::vector<Vec3>& fluidVelocities();
+  /// For each of this rank's particles now, its slot at the start of the last advance() (the
+  /// re-orderings of the advance composed), or -1 for one that arrived from another rank
+  /// during it: what a caller keeps per slot (e.g. the particle's cell) follows with this.
+  /// Empty before the first advance().
+  std::vector<int> previousSlots() const;
   /// The caller's record of each particle (ParticleMemory), zero for a new particle.
   std::vector<ParticleMemory>& memory();
   const std::vector<ParticleMemory>& memory() const;
