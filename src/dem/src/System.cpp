@@ -300,6 +300,13 @@ const std::vector<double>& System::masses() const { return impl_->m; }
 const std::vector<std::int64_t>& System::ids() const { return impl_->id; }
 const std::vector<int>& System::materials() const { return impl_->mat; }
 const std::vector<int>& System::contactCounts() const { return impl_->contactCount; }
+void System::setCouplingForce(std::size_t i, const CouplingForce& c) {
+  SystemImpl& s = *impl_;
+  s.fExt[i] = c.force;
+  s.tExt[i] = c.torque;
+  s.beta[i] = c.beta;
+  s.uFluid[i] = c.fluidVelocity;
+}
 std::vector<Vec3>& System::externalForces() { return impl_->fExt; }
 std::vector<Vec3>& System::externalTorques() { return impl_->tExt; }
 std::vector<double>& System::dragCoefficients() { return impl_->beta; }

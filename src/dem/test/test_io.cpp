@@ -196,3 +196,20 @@ TEST(Reorder, PreviousSlotsMapsTheSlotsBackAcrossAnAdvance) {
   }
   EXPECT_GT(reordered, 0) << "no re-ordering happened: the test proves nothing";
 }
+
+// The coupling's one call sets exactly what the four per-particle arrays set.
+TEST(Coupling, SetCouplingForceEqualsTheArrays) {
+  dem::System a = smallBed(1, 300), b = smallBed(1, 300);
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    dem::System::CouplingForce c;
+    c.force = a.externalForces()[i];
+    c.torque = Vec3(1e-9, 0, 0);
+    c.beta = a.dragCoefficients()[i];
+    c.fluidVelocity = a.fluidVelocities()[i];
+    a.externalTorques()[i] = c.torque;
+    b.setCouplingForce(i, c);
+  }
+  a.advance(100 * 1e-5);
+  b.advance(100 * 1e-5);
+  EXPECT_TRUE(identical(a, b));
+}

@@ -632,10 +632,6 @@ void Foam::lsfb::demCoupling::particleForces
     const std::vector<double>& r = sys.radii();
     const std::vector<double>& m = sys.masses();
 
-    std::vector<dem::Vec3>& Fext = sys.externalForces();
-    std::vector<dem::Vec3>& Text = sys.externalTorques();
-    std::vector<double>& beta = sys.dragCoefficients();
-    std::vector<dem::Vec3>& uf = sys.fluidVelocities();
     // (the DEM's arrays hold n particles, and the ghosts of a -parallel run
     // after them: never resized here)
     std::vector<dem::ParticleMemory>& memory = sys.memory();
@@ -706,10 +702,11 @@ void Foam::lsfb::demCoupling::particleForces
             }
         }
 
-        Fext[i] = toDem(total.Su);
-        Text[i] = dem::Vec3::Zero();
-        beta[i] = total.Sp;
-        uf[i] = toDem(ps.Uf);
+        dem::System::CouplingForce cf;
+        cf.force = toDem(total.Su);
+        cf.beta = total.Sp;
+        cf.fluidVelocity = toDem(ps.Uf);
+        sys.setCouplingForce(i, cf);
 
         // What the fluid's reaction needs after the DEM sub-steps, kept by
         // the DEM with the particle (it may be re-ordered, or migrate)

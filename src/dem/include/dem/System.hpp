@@ -212,6 +212,16 @@ class System {
   const std::vector<int>& contactCounts() const;  ///< particle + wall contacts, last step
 
   // ---- fluid coupling: held constant over one advance() -----------------
+  /// What a fluid (the coupling layer) gives one particle for the next advance(): the explicit
+  /// force and torque (N, N m), and the implicit drag coefficient beta (kg/s) towards the fluid
+  /// velocity u (beta = 0: none). One call sets all four, so none is left from a previous step.
+  struct CouplingForce {
+    Vec3 force = Vec3::Zero();
+    Vec3 torque = Vec3::Zero();
+    double beta = 0;
+    Vec3 fluidVelocity = Vec3::Zero();
+  };
+  void setCouplingForce(std::size_t i, const CouplingForce& c);
   /// Explicit external force and torque on each particle (N, N m). Size = size() (plus the
   /// ghosts of a decomposed run: never resize these arrays).
   std::vector<Vec3>& externalForces();
