@@ -19,7 +19,6 @@
 #include "Tuple2.H"
 
 #include <algorithm>
-#include <unordered_map>
 
 // * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -237,12 +236,15 @@ void Foam::lsfb::demCloud::insert(const dictionary& dict)
 {
     const label n = dict.get<label>("number");
     const scalar d = dict.get<scalar>("diameter");
-    if (n <= 0 || !(d > 0))
+    if (n <= 0)
     {
         FatalIOErrorInFunction(dict)
-            << (n <= 0 ? "number" : "diameter") << " must be > 0, got "
-            << (n <= 0 ? scalar(n) : d) << (n <= 0 ? "" : " m")
-            << exit(FatalIOError);
+            << "number must be > 0, got " << n << exit(FatalIOError);
+    }
+    if (!(d > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "diameter must be > 0, got " << d << " m" << exit(FatalIOError);
     }
     const word matName(dict.get<word>("material"));
     const label seed = dict.get<label>("seed");

@@ -17,7 +17,6 @@
 #include "Tuple2.H"
 
 #include <algorithm>
-#include <unordered_map>
 
 // * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 

@@ -13,6 +13,7 @@ Description
 #include "insertionRegion.H"
 #include "addToRunTimeSelectionTable.H"
 #include "dem/Insertion.hpp"
+#include "demCloudVectors.H"
 
 namespace Foam
 {
@@ -52,12 +53,9 @@ public:
     ) const
     {
         dem::BoxRegion b;
-        b.min = dem::Vec3(min_.x(), min_.y(), min_.z());
-        b.max = dem::Vec3(max_.x(), max_.y(), max_.z());
-        dem::insertParticles
-        (
-            sys, b, n, r, mat, seed, dem::Vec3(v0.x(), v0.y(), v0.z())
-        );
+        b.min = toDem(min_);
+        b.max = toDem(max_);
+        dem::insertParticles(sys, b, n, r, mat, seed, toDem(v0));
     }
 };
 
@@ -105,10 +103,7 @@ public:
         c.radius = radius_;
         c.zMin = zMin_;
         c.zMax = zMax_;
-        dem::insertParticles
-        (
-            sys, c, n, r, mat, seed, dem::Vec3(v0.x(), v0.y(), v0.z())
-        );
+        dem::insertParticles(sys, c, n, r, mat, seed, toDem(v0));
     }
 };
 

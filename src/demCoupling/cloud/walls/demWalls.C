@@ -20,6 +20,7 @@ Description
 #include "addToRunTimeSelectionTable.H"
 #include "error.H"
 #include "IOstreams.H"
+#include "demCloudVectors.H"
 
 namespace Foam
 {
@@ -27,12 +28,6 @@ namespace lsfb
 {
 namespace walls
 {
-
-inline dem::Vec3 toDem(const vector& v)
-{
-    return dem::Vec3(v.x(), v.y(), v.z());
-}
-
 
 class plane : public demWall
 {
