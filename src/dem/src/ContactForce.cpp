@@ -49,8 +49,8 @@ namespace {
 /// mask (vectorised: SSE2 by default, AVX2/AVX-512 clones picked at run time), and a scalar pass
 /// scatters forces, torques and histories. 64 contacts a block keep the buffers in L1.
 constexpr int kBlock = 64;
-/// Floor of the law's denominators (see lawBody): far below any touching value, far above the
-/// overflow of 1/x.
+/// Added to the law's denominators (see lawBody): far below any touching value (it changes none
+/// of their bits), far above the overflow of 1/x.
 constexpr double kTiny = 1e-150;
 
 /// Per-contact pair constants, only for several radii or materials (filled by a scalar pass).
@@ -105,10 +105,12 @@ inline __attribute__((always_inline)) void lawBody(
     const double dist2 = dx * dx + dy * dy + dz * dz;
     const bool touch = (dist2 < rs * rs) & (dist2 > 0.0);
     const double dist = std::sqrt(dist2);
-    // Every lane is computed (vector code): the denominators are floored, never selected, so a
-    // lane that does not touch raises no FP exception either (OpenFOAM traps them: FOAM_SIGFPE).
-    // The floor never changes a touching value.
-    const double inv = 1.0 / std::max(dist, kTiny);
+    // Every lane is computed (vector code): kTiny is added to each denominator, so a lane that
+    // does not touch raises no FP exception either (OpenFOAM traps them: FOAM_SIGFPE). Added, not
+    // a floor: with -fno-trapping-math GCC turns 1/max(x, kTiny) into a division by x and a
+    // select (the AVX2 clone divided by the zero stiffness of a lane that does not touch and
+    // died of SIGFPE); it cannot split a sum. kTiny changes no touching value.
+    const double inv = 1.0 / (dist + kTiny);
     const double n0 = dx * inv, n1 = dy * inv, n2 = dz * inv;
     const double dn = touch ? std::max(rs - dist, 0.0) : 0.0;
     const double wi0 = W[i3], wi1 = W[i3 + 1], wi2 = W[i3 + 2];
@@ -135,11 +137,11 @@ inline __attribute__((always_inline)) void lawBody(
     const double ftm2 = ft0 * ft0 + ft1 * ft1 + ft2 * ft2;
     const double lim = (kUniform ? u.mus : in->mus[c]) * std::fabs(fnMag);
     const bool slide = ftm2 > lim * lim;  // Coulomb limit, eq. (5)
-    const double sc = slide ? lim / std::sqrt(std::max(ftm2, kTiny)) : 1.0;
+    const double sc = slide ? lim / std::sqrt(ftm2 + kTiny) : 1.0;
     ft0 *= sc;
     ft1 *= sc;
     ft2 *= sc;
-    const double ik = 1.0 / std::max(kt, kTiny);
+    const double ik = 1.0 / (kt + kTiny);
     out->hx[c] = touch ? (slide ? -(ft0 + gt * vt0) * ik : h0) : 0.0;
     out->hy[c] = touch ? (slide ? -(ft1 + gt * vt1) * ik : h1) : 0.0;
     out->hz[c] = touch ? (slide ? -(ft2 + gt * vt2) * ik : h2) : 0.0;
@@ -158,7 +160,7 @@ inline __attribute__((always_inline)) void lawBody(
       const double wm2 = wr0 * wr0 + wr1 * wr1 + wr2 * wr2;
       const bool spin = wm2 > 0.0;
       const double scr = spin ? -(kUniform ? u.mur : in->mur[c]) * kn * dn * rStar /
-                                    std::sqrt(std::max(wm2, kTiny))
+                                    std::sqrt(wm2 + kTiny)
                               : 0.0;
       mr0 = scr * wr0;
       mr1 = scr * wr1;

@@ -10,7 +10,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "Rng.hpp"
+#include "dem/Rng.hpp"
 #include "dem/System.hpp"
 
 namespace dem {

@@ -5,7 +5,7 @@
  */
 #include "dem/Insertion.hpp"
 
-#include "Rng.hpp"
+#include "dem/Rng.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,8 @@
 
 #include "dragFluctuation.H"
 #include "addToRunTimeSelectionTable.H"
-#include "mathematicalConstants.H"
+
+#include "dem/Rng.hpp"
 
 #include <cmath>
 
@@ -24,20 +25,10 @@ namespace particleForces
 namespace
 {
 
-// SplitMix64's finaliser (Steele, Lea & Flood 2014): a bijective mix of 64
-// bits, good enough to turn consecutive keys into independent uniforms
-inline std::uint64_t mix(std::uint64_t z)
-{
-    z += 0x9e3779b97f4a7c15ULL;
-    z = (z ^ (z >> 30))*0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27))*0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-}
-
-// A uniform number in (0, 1) from a key
+// A uniform number in (0, 1) from a key (SplitMix64, as libdem's insertion)
 inline double uniform(std::uint64_t key)
 {
-    return (double(mix(key) >> 11) + 0.5)*(1.0/9007199254740992.0);
+    return (double(dem::splitMix64(key) >> 11) + 0.5)*(1.0/9007199254740992.0);
 }
 
 inline std::uint64_t key
@@ -48,9 +39,9 @@ inline std::uint64_t key
     std::int64_t b
 )
 {
-    std::uint64_t k = mix(seed);
-    k = mix(k ^ std::uint64_t(id));
-    k = mix(k ^ a);
+    std::uint64_t k = dem::splitMix64(seed);
+    k = dem::splitMix64(k ^ std::uint64_t(id));
+    k = dem::splitMix64(k ^ a);
     return k ^ std::uint64_t(b);
 }
 
@@ -103,9 +94,7 @@ Foam::vector Foam::lsfb::particleForces::dragFluctuation::normalVector
         // Box-Muller from two uniforms of this particle, component, window
         const double u1 = uniform(key(seed, id, 2*c + 1, w));
         const double u2 = uniform(key(seed, id, 2*c + 2, w));
-        n[c] =
-            std::sqrt(-2*std::log(u1))
-           *std::cos(2*constant::mathematical::pi*u2);
+        n[c] = dem::boxMuller(u1, u2);
     }
     return n;
 }
