@@ -13,10 +13,13 @@
 
 namespace dem {
 
+/// SplitMix64's state increment (2^64 over the golden ratio)
+constexpr std::uint64_t kSplitMix64Increment = 0x9E3779B97F4A7C15ull;
+
 /// SplitMix64's output for the state x: a bijective mix of 64 bits, so that consecutive
 /// keys give independent-looking numbers
 inline std::uint64_t splitMix64(std::uint64_t x) {
-  std::uint64_t z = x + 0x9E3779B97F4A7C15ull;
+  std::uint64_t z = x + kSplitMix64Increment;
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
@@ -32,7 +35,7 @@ struct Rng {
   std::uint64_t s;
   std::uint64_t next() {
     const std::uint64_t z = splitMix64(s);
-    s += 0x9E3779B97F4A7C15ull;
+    s += kSplitMix64Increment;
     return z;
   }
   /// uniform on [0, 1)
