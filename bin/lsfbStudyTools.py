@@ -87,10 +87,13 @@ def solver_wall_time(case):
     return wall, sim
 
 
-def run_to_convergence(case, Q, maxTime, threads, who="study"):
+def run_to_convergence(case, Q, maxTime, threads, who="study", preset=None, batches=5):
     """Run (or continue) the case at flow rate Q [L/min] until its bedStatistics monitor says
     converged, or to maxTime simulated; a converged run, or one already at maxTime, is left
-    alone. Each invocation logs to its own log.lsfbDemFoam[.k]."""
+    alone. `preset`: the time steps of the case's system/presets (lsfbCaseOptions -preset);
+    `batches`: the monitor's batch means (5, as the validation campaign: each batch at least
+    five integrated autocorrelation times). Each invocation logs to its own
+    log.lsfbDemFoam[.k]."""
     import os
     st = steady_answer(case)
     if st and st.get("status") == ["converged"]:
@@ -99,8 +102,11 @@ def run_to_convergence(case, Q, maxTime, threads, who="study"):
     start = ts[-1] if ts else 0.0
     if start >= maxTime - 1e-9:
         return
-    shell(f"lsfbCaseOptions -flowRate {Q:g} -threads {threads} -endTime {maxTime:g}", case,
-          "log.lsfbCaseOptions", who)
+    opts = f"-flowRate {Q:g} -threads {threads} -endTime {maxTime:g}"
+    if preset:
+        opts += f" -preset {preset}"
+    shell(f"foamDictionary system/controlDict -entry functions/bedStatistics/batches "
+          f"-add {batches} > /dev/null && lsfbCaseOptions {opts}", case, "log.lsfbCaseOptions", who)
     print(f"{case}: running from t = {start:g} s (at most {maxTime:g} s) ...", flush=True)
     n = sum(1 for f in os.listdir(case) if f.startswith("log.lsfbDemFoam"))
     shell("lsfbDemFoam", case, "log.lsfbDemFoam" if n == 0 else f"log.lsfbDemFoam.{n}", who)
