@@ -38,8 +38,8 @@ Description
       batch means of m samples): the truncation d that minimises
           sum_{k >= d} (y_k - ybar_d)^2 / (K - d)^2
       over the K batch means y_k, i.e. the standard error of the mean of
-      what is kept.  A minimum beyond K/2 means the transient may not be
-      over (the rule's own restriction): no onset yet.  For a ramp that
+      what is kept, sought over d <= K/2.  A minimum at K/2 means the
+      transient may not be over (the rule's own restriction): no onset yet.  For a ramp that
       ends at T_r it finds T_r.
 
 SourceFiles
@@ -299,9 +299,14 @@ inline std::size_t mserTruncation
         s1[k] = s1[k + 1] + y[k];
         s2[k] = s2[k + 1] + y[k]*y[k];
     }
+    // The minimum is sought over the first half only: in a bed that is steady
+    // far within the tolerances, a run of close batch means near the end can
+    // make the statistic smallest there, and the onset would jump to the end
+    // of the series at random.  A minimum at the half's boundary means the
+    // transient may not be over (the rule's own restriction).
     std::size_t best = 0;
     double bestVal = HUGE_VAL;
-    for (std::size_t d = 0; d + 5 <= K; ++d)
+    for (std::size_t d = 0; d <= K/2 && d + 5 <= K; ++d)
     {
         const double n = double(K - d);
         const double ss = s2[d] - s1[d]*s1[d]/n;      // sum of squares
@@ -312,7 +317,7 @@ inline std::size_t mserTruncation
             best = d;
         }
     }
-    return best <= K/2 ? best*m : x.size();
+    return best < K/2 ? best*m : x.size();
 }
 
 
