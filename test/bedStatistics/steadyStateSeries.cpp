@@ -7,12 +7,21 @@
 //   - a trendless series must show |b| <= t(0.975, B - 2) SE(b) in ~95 %
 //     of seeds (B batches, less one degree of freedom for the fit);
 //   - after a linear ramp that ends at T_r (or a jump at T_r) the MSER
-//     truncation must lie near T_r, and the rest must be trendless.
+//     truncation must lie near T_r, and the rest must be trendless;
+//   - checked as the series grows (as the monitor does, every 50 samples),
+//     the onset of a steady series stays in place: it is not lost to a run
+//     of close batch means at the end;
+//   - where the batches are too short for batch means (2 tau), the
+//     correlation-time estimate takes over and its 95 % interval covers mu
+//     in ~95 % of the seeds it accepts;
+//   - a slow drift below the tolerance is bounded by the spread, one above
+//     it is not.
 #include "steadyStateStatistics.H"
 
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace ss = Foam::lsfb::steadyState;
@@ -139,6 +148,105 @@ int main()
         check(std::abs(sum/seeds - Tr) <= 0.2, buf[2], sum/seeds - Tr, -0.2, 0.2);
         check(trendlessAfter == seeds, "  ... and the window from it is trendless (seeds)",
               trendlessAfter, seeds, seeds);
+    }
+
+    // 5. Onset checked as the series grows: a bed height that relaxes over
+    //    0.3 s, then AR(1) (phi 0.98), 3-10 s at dt 2e-3 s, checked every 50
+    //    samples.  An onset later than half of the series, or none, is lost
+    //    (the transient ended at 0.3 s).  Seeking the MSER minimum over the
+    //    whole series lost it at ~10 % of the checks and in most seeds;
+    //    over the first half, at < 1 %.
+    {
+        std::mt19937_64 rng(11);
+        const int seeds = 200;
+        int lost = 0, checks = 0;
+        for (int k = 0; k < seeds; ++k)
+        {
+            auto x = ar1(rng, 5000, 0.0, 0.98, 1e-4);
+            for (std::size_t i = 0; i < 150; ++i) x[i] += 0.02*(1 - i/150.0);
+            for (std::size_t n = 1500; n <= x.size(); n += 50)
+            {
+                const std::vector<double> y(x.begin(), x.begin() + n);
+                const std::size_t i0 = ss::mserTruncation(y, 50);
+                if (i0 >= n || i0 > n/2) ++lost;
+                ++checks;
+            }
+        }
+        const double f = double(lost)/checks;
+        check(f < 0.02, "onset lost at a check as the series grows (fraction)", f, 0, 0.02);
+    }
+
+    // 6. Batches of 2 tau (5 batches in a window of 10 tau): batch means are
+    //    not trusted, the correlation-time estimate is (SE^2 = 2 tau_u var/n);
+    //    its 95 % interval must cover mu in ~95 % of the seeds where it is
+    //    trusted, at windows of 10 and of 5 true tau (where the low bias of
+    //    tau on short series lets it pass), for phi 0.98 and 0.995; at a
+    //    window of 100 tau (batches of 20 tau) mostly the batch means (5
+    //    batch means fail the lag-1 test by chance in ~1/5 of the seeds)
+    for (const double phi : {0.98, 0.995})
+    for (const double windows : {10.0, 5.0, 100.0})
+    {
+        std::mt19937_64 rng(12);
+        const double tau = (1 + phi)/(2*(1 - phi));
+        const std::size_t n = std::size_t(windows*tau);
+        const int seeds = windows > 50 ? 300 : 2000;
+        int accepted = 0, covered = 0, byTau = 0;
+        for (int k = 0; k < seeds; ++k)
+        {
+            const double mu = 0.52;
+            const auto x = ar1(rng, n, mu, phi, 0.002);
+            const ss::estimate e = ss::steadyMean(x, 0, 5);
+            if (!e.trusted) continue;
+            ++accepted;
+            if (std::string(e.method) == "correlationTime") ++byTau;
+            if (std::abs(e.mean - mu) <= e.halfWidth95) ++covered;
+        }
+        const double c = accepted ? double(covered)/accepted : 0;
+        char buf[2][120];
+        std::snprintf(buf[0], 120, "phi %.3f, window %2.0f tau: coverage where trusted", phi, windows);
+        check(c > 0.92 && c < 0.99, buf[0], c, 0.92, 0.99);
+        const double a = double(byTau)/seeds;
+        if (windows > 50)
+        {
+            std::snprintf(buf[1], 120, "  ... trusted, by batch means (fraction of seeds)");
+            const double bm = double(accepted - byTau)/seeds;
+            check(bm > 0.5, buf[1], bm, 0.5, 1);
+        }
+        else
+        {
+            std::snprintf(buf[1], 120, "  ... trusted, by the correlation time (fraction of seeds)");
+            check(windows < 10 || a > 0.9, buf[1], a, windows < 10 ? 0 : 0.9, 1);
+        }
+    }
+
+    // 7. A slow drift that no correlation time resolves: 6 s at dt 2e-3 s,
+    //    eps 0.5218 -> 0.5210 linearly plus AR(1) noise (sd 3e-4, phi 0.999):
+    //    with a tolerance of 0.003 the spread (sd over the window) bounds it
+    //    and is trusted; with 1e-4 (below the drift of 8e-4) it is not
+    {
+        std::mt19937_64 rng(13);
+        const int seeds = 100;
+        int trustedLoose = 0, trustedTight = 0, spread = 0;
+        for (int k = 0; k < seeds; ++k)
+        {
+            auto x = ar1(rng, 3000, 0.0, 0.999, 3e-4);
+            std::vector<double> t(x.size());
+            for (std::size_t i = 0; i < x.size(); ++i)
+            {
+                t[i] = 2e-3*(i + 1);
+                x[i] += 0.5218 - 8e-4*t[i]/6;
+            }
+            // a drift makes tau_int grow with the window: neither batch
+            // means nor the correlation time are trusted
+            const ss::estimate loose = ss::steadyMean(x, 0, 5, &t, 3e-3);
+            const ss::estimate tight = ss::steadyMean(x, 0, 5, &t, 1e-4);
+            if (std::string(loose.method) == "spread") ++spread;
+            if (loose.trusted && loose.se <= 3e-3) ++trustedLoose;
+            if (tight.trusted && std::string(tight.method) == "spread") ++trustedTight;
+        }
+        check(double(trustedLoose)/seeds > 0.95, "drift 8e-4 < tolerance 3e-3: trusted (fraction)", double(trustedLoose)/seeds, 0.95, 1);
+        check(double(trustedTight)/seeds < 0.1, "drift 8e-4 > tolerance 1e-4: trusted by spread (fraction)", double(trustedTight)/seeds, 0, 0.1);
+        std::printf("    (estimated by the spread in %d of %d seeds, the rest by the correlation time)\n", spread, seeds);
     }
 
     std::printf("%s\n", failures ? "steadyStateSeries: FAILED" : "steadyStateSeries: all passed");

@@ -384,30 +384,23 @@ void Foam::functionObjects::bedStatistics::update(const bool replay)
         return;
     }
 
-    // Convergence: every standard error below its tolerance, and batches
-    // that the batch-means estimate can trust:
-    //  - at least 5 correlation times (on AR(1) series the 95 % interval
-    //    then covers the mean in ~93 % of seeds),
-    //  - at least minBatch seconds: a bed that oscillates (the half alumina
-    //    bed: ~0.55 s) has a small tau_int, its autocorrelation nearly
-    //    summing to zero, while batches shorter than a few periods
-    //    alternate; and |lag-1 correlation of the batch means| < 0.5.
-    const ss::estimate eS = ss::batchMeans(epsSlope_, i0, batches_);
-    const ss::estimate eH = ss::batchMeans(epsHeight_, i0, batches_);
-    const ss::estimate eP = ss::batchMeans(dP_, i0, batches_);
-    const ss::estimate eB = ss::batchMeans(H_, i0, batches_);
-    const std::size_t mb = eS.batchSize;
+    // Convergence: every standard error below its tolerance, each from an
+    // estimate that is trusted by its own rule (steadyMean: batch means of
+    // batches >= 5 tau_int, else the correlation time once the window holds
+    // >= 10 tau_int), and batches of at least minBatch seconds: a bed that
+    // oscillates (the half alumina bed: ~0.55 s) has a small tau_int, its
+    // autocorrelation nearly summing to zero, while batches shorter than a
+    // few periods alternate.  A quantity that neither resolves counts by
+    // its spread where it drifts less than its tolerance across the window.
+    const ss::estimate eS = answer(epsSlope_, i0);
+    const ss::estimate eH = answer(epsHeight_, i0);
+    const ss::estimate eP = answer(dP_, i0);
+    const ss::estimate eB = answer(H_, i0);
+    const std::size_t mb = (t_.size() - i0)/std::size_t(batches_);
     const scalar batchSeconds = mb*time_.deltaTValue();
-    bool longBatches = batchSeconds >= minBatch_*(1 - 1e-9);
-    const std::pair<const std::vector<double>*, const ss::estimate*> checked[] =
-        {{&H_, &eB}, {&epsSlope_, &eS}, {&dP_, &eP}};
-    for (const auto& xe : checked)
-    {
-        const ss::correlation c = ss::integratedTime(*xe.first, i0, mb);
-        longBatches =
-            longBatches && c.found && 5*c.tau <= mb
-         && std::abs(xe.second->lag1) < 0.5;
-    }
+    const bool longBatches =
+        batchSeconds >= minBatch_*(1 - 1e-9)
+     && eS.trusted && eH.trusted && eP.trusted && eB.trusted;
     if
     (
         longBatches
@@ -577,6 +570,35 @@ bool Foam::functionObjects::bedStatistics::execute()
 }
 
 
+Foam::lsfb::steadyState::estimate
+Foam::functionObjects::bedStatistics::answer
+(
+    const std::vector<double>& x,
+    const std::size_t i0
+) const
+{
+    namespace ss = lsfb::steadyState;
+    // the quantity's tolerance: porosity, pressure drop relative to its
+    // mean, and for the bed height the change that moves eq. 36 by the
+    // porosity tolerance; the centre/wall ratio has none (never trusted by
+    // its spread, not part of the convergence)
+    scalar tol = 0;
+    if (&x == &epsSlope_ || &x == &epsHeight_)
+    {
+        tol = tolPorosity_;
+    }
+    else if (&x == &dP_)
+    {
+        tol = tolPressureDrop_*std::abs(ss::batchMeans(x, i0, batches_).mean);
+    }
+    else if (&x == &H_ && !epsHeight_.empty() && epsHeight_.back() < 1)
+    {
+        tol = tolPorosity_*H_.back()/(1 - epsHeight_.back());
+    }
+    return ss::steadyMean(x, i0, batches_, &t_, tol);
+}
+
+
 void Foam::functionObjects::bedStatistics::logState(Ostream& os) const
 {
     namespace ss = lsfb::steadyState;
@@ -587,9 +609,9 @@ void Foam::functionObjects::bedStatistics::logState(Ostream& os) const
         return;
     }
     const std::size_t i0 = ss::indexAt(t_, onset_);
-    const ss::estimate eS = ss::batchMeans(epsSlope_, i0, batches_);
-    const ss::estimate eH = ss::batchMeans(epsHeight_, i0, batches_);
-    const ss::estimate eP = ss::batchMeans(dP_, i0, batches_);
+    const ss::estimate eS = answer(epsSlope_, i0);
+    const ss::estimate eH = answer(epsHeight_, i0);
+    const ss::estimate eP = answer(dP_, i0);
     os  << "averaged over [" << onset_ << ", " << t_.back() << "] s:" << nl
         << "    eps eq. 37 " << eS.mean << " +- " << eS.se
         << ", eps eq. 36 " << eH.mean << " +- " << eH.se
@@ -614,7 +636,13 @@ void Foam::functionObjects::bedStatistics::writeSteady() const
         << " (|b W| <= max(t SE(b) W, tol_H), t = t(0.975, B - 2), tol_H ="
         << " tol_eps H/(1 - eps))" << nl
         << "# means from the onset on; standard errors by " << batches_
-        << " batch means; halfWidth95 = t(0.975, B-1) SE" << nl
+        << " batch means (halfWidth95 = t(0.975, B-1) SE) where every batch"
+        << " holds >= 5 tau_int, else from the integrated autocorrelation"
+        << " time over the window, SE^2 = 2 tau_u var/n with tau_u = tau_int"
+        << " plus twice its error (Madras-Sokal), trusted once n >= 10 tau_int;"
+        << " else the spread, SE = sd over the window, trusted where the"
+        << " window has no trend beyond the tolerance (not a 95 % interval:"
+        << " halfWidth95 = 1.96 SE)" << nl
         << "status      " << status_ << nl
         << "onset       " << onset_ << nl
         << "tEnd        " << t_.back() << nl
@@ -627,16 +655,15 @@ void Foam::functionObjects::bedStatistics::writeSteady() const
     const std::size_t i0 = ss::indexAt(t_, onset_);
     os  << "window      " << t_[i0] << ' ' << t_.back() << nl
         << "# quantity mean se halfWidth95 lag1(batch means) samples"
-        << " batchSize tauInt(s; batches trusted when >= 5 tauInt)" << nl;
+        << " batchSize tauInt(s) method trusted" << nl;
     const double dt = time_.deltaTValue();
     auto row = [&](const char* key, const std::vector<double>& x)
     {
-        const ss::estimate e = ss::batchMeans(x, i0, batches_);
-        const ss::correlation c =
-            ss::integratedTime(x, i0, std::max<std::size_t>(e.batchSize, 1));
+        const ss::estimate e = answer(x, i0);
         os  << key << ' ' << e.mean << ' ' << e.se << ' ' << e.halfWidth95
             << ' ' << e.lag1 << ' ' << label(e.samples) << ' '
-            << label(e.batchSize) << ' ' << c.tau*dt << nl;
+            << label(e.batchSize) << ' ' << e.tau*dt << ' ' << e.method
+            << ' ' << (e.trusted ? "yes" : "no") << nl;
     };
     row("bedHeight", H_);
     row("epsHeight", epsHeight_);

@@ -25,13 +25,20 @@ Description
     transient by the marginal standard error rule, MSER, and the window from
     it on must have no significant trend: steadyStateStatistics.H states
     both; the trend tolerance is the height change that moves eq. 36 by the
-    porosity tolerance), then averages from its onset with standard errors
-    by batch means (B batches), and stops the run (writing a last time) once every standard
-    error is below its tolerance after a minimum averaging window and the
-    batches are at least 5 integrated autocorrelation times (Sokal's
-    estimate of bed height, eq. 37 porosity and pressure drop) and minBatch
-    seconds long, with batch means whose lag-1 correlation is below 0.5 in
-    magnitude (an oscillating bed fools tau_int alone).  endTime
+    porosity tolerance), then averages from its onset, and stops the run
+    (writing a last time) once every standard error is below its tolerance
+    after a minimum averaging window, each from an estimate trusted by its
+    own rule (steadyStateStatistics.H, steadyMean): batch means of B
+    batches where every batch holds >= 5 integrated autocorrelation times
+    and the batch means' lag-1 correlation is below 0.5 in magnitude; else
+    the autocorrelation-time error SE^2 = 2 tau_u var/n once the window
+    holds >= 10 tau_int (a bed with slow porosity fluctuations, tau_int
+    ~ 0.8 s, converges in ~8 s instead of the 20 s that 5 batches of 5
+    tau_int need); else its spread, SE = sd over the window, where the
+    quantity drifts less than its tolerance across the window (the alumina
+    bed's eq. 37 porosity drifts by 1e-4/s, its correlation time growing
+    with the window); and batches of at least minBatch seconds (an
+    oscillating bed fools tau_int alone).  steady.dat names the method used.  endTime
     still bounds it.  A restarted run continues the series of the earlier
     output folders (every postProcessing/<name>/<time>/bed.dat, up to its
     start time).
@@ -141,6 +148,14 @@ class bedStatistics
         fileName outputDir() const;
         void writeSteady() const;
         void logState(Ostream& os) const;
+
+        //- The monitor's answer for series x from sample i0 (steadyMean
+        //  with the sample times and the quantity's tolerance)
+        lsfb::steadyState::estimate answer
+        (
+            const std::vector<double>& x,
+            const std::size_t i0
+        ) const;
 
 public:
 

@@ -24,7 +24,18 @@ Description
       sum_k rho_k (in samples; var(mean) = 2 tau_int var(x)/n), summed up
       to Sokal's self-consistent window, the first M with M >= c tau(M)
       (c = 5; Sokal, Monte Carlo methods in statistical mechanics, 1997).
-      The batch means are trusted when a batch holds at least 10 tau_int.
+
+    - correlationTimeMean: the mean and SE^2 = 2 tau_u var(x)/n, with tau_u
+      tau_int plus twice its statistical error; trusted once n >= 10 tau.
+
+    - steadyMean (what the monitor reports): the batch means where each
+      batch holds at least 5 tau_int, else the correlation-time estimate
+      where it is trusted (SE never below the batch means' SE).  A bed
+      whose porosity from the pressure slope has tau_int ~ 0.8 s (the
+      alumina bed) would need 5 batches of 4 s; the correlation time needs
+      a window of ~8 s.  Given the sample times and a tolerance, a
+      quantity that neither estimate resolves is bounded by its spread,
+      SE = sd(x), where it has no trend beyond the tolerance.
 
     - trendless: the window [t0, t] of length W has no trend when
           |b| W <= max(z SE(b) W, tol),
@@ -87,6 +98,10 @@ struct estimate
     std::size_t samples = 0;        // samples used (B m)
     std::size_t batchSize = 0;      // m
     int batches = 0;                // B
+    double tau = HUGE_VAL;          // tau_int [samples] (correlationTime)
+    double tauUpper = HUGE_VAL;     // tau_u: tau_int plus twice its error
+    bool trusted = false;           // steadyMean: valid by its own rule
+    const char* method = "batchMeans";
 };
 
 
@@ -198,6 +213,7 @@ struct correlation
 {
     double tau = HUGE_VAL;      // integrated autocorrelation time [samples]
     bool found = false;         // window M >= c tau(M) reached within maxLag
+    std::size_t window = 0;     // Sokal's window M (lags summed)
 };
 
 
@@ -228,6 +244,7 @@ inline correlation integratedTime
     {
         r.tau = 0.5;
         r.found = true;
+        r.window = 0;
         return r;
     }
     double tau = 0.5;
@@ -244,11 +261,60 @@ inline correlation integratedTime
         {
             r.tau = std::max(tau, 0.5);
             r.found = true;
+            r.window = k;
             return r;
         }
     }
     r.tau = std::max(tau, 0.5);
+    r.window = L;
     return r;
+}
+
+
+//- Mean of x[from, n) and its standard error from the integrated
+//  autocorrelation time over the whole window (lags up to n/2):
+//      SE^2 = 2 tau_u var(x)/n,  tau_u = tau (1 + 2 sqrt(2 (2 M + 1)/n)),
+//  tau_u being tau plus twice its statistical error (Madras and Sokal,
+//  J. Stat. Phys. 50 (1988) 109: var(tau)/tau^2 ~ 2 (2 M + 1)/n, M the
+//  window); halfWidth95 = t(0.975, n/(2 tau_u) - 1) SE.  Trusted once the
+//  window is found and n >= 10 tau: on AR(1) series the interval then covers
+//  the mean in >= 93 % of seeds, even where the low bias of tau on a short
+//  series lets a window of 5 true tau pass (test/bedStatistics).
+inline estimate correlationTimeMean
+(
+    const std::vector<double>& x,
+    const std::size_t from
+)
+{
+    estimate e;
+    e.method = "correlationTime";
+    const std::size_t n = x.size() > from ? x.size() - from : 0;
+    if (n < 20)
+    {
+        return e;
+    }
+    double mean = 0;
+    for (std::size_t i = from; i < x.size(); ++i) mean += x[i];
+    mean /= n;
+    double var = 0;
+    for (std::size_t i = from; i < x.size(); ++i)
+    {
+        var += (x[i] - mean)*(x[i] - mean);
+    }
+    var /= (n - 1);
+    const correlation c = integratedTime(x, from, n/2);
+    const double tauU =
+        c.tau*(1 + 2*std::sqrt(2*(2*double(c.window) + 1)/double(n)));
+    e.mean = mean;
+    e.se = std::sqrt(2*tauU*var/n);
+    e.halfWidth95 = t975(std::max(1, int(n/(2*tauU)) - 1))*e.se;
+    e.samples = n;
+    e.batchSize = 1;
+    e.batches = int(std::min<std::size_t>(n, 1000000));
+    e.tau = c.tau;
+    e.tauUpper = tauU;
+    e.trusted = c.found && double(n) >= 10*c.tau;
+    return e;
 }
 
 
@@ -318,6 +384,75 @@ inline std::size_t mserTruncation
         }
     }
     return best < K/2 ? best*m : x.size();
+}
+
+
+//- The answer the bedStatistics monitor reports for x[from, n):
+//  - batch means of B batches where they are trusted: each batch at least
+//    5 tau_u long (tau_int summed over lags up to half the window, plus
+//    twice its error: tau_int from a short series is biased low, and
+//    batches of 2 true tau passed as 5) and |lag-1 correlation of the batch
+//    means| < 0.5;
+//  - else the correlation-time estimate where it is trusted (n >= 10 tau),
+//    with SE the larger of its own and that of the batch means (a bed that
+//    oscillates has a small tau_int, its correlations nearly cancelling,
+//    while batch means longer than the period still see it);
+//  - else, where the sample times t and a tolerance are given, the spread:
+//    SE = sd(x) over the window (the error of the mean were the whole
+//    window one correlated sample), trusted where the window has no trend
+//    beyond the tolerance (trendless).  Not a 95 % interval: a bound for a
+//    quantity whose correlation time the window cannot resolve, e.g. a
+//    slow drift far below the tolerance (the alumina bed's eq. 37 porosity
+//    drifts by 1e-4/s with fluctuations of 5e-4);
+//  - else the batch means, marked not trusted.
+inline estimate steadyMean
+(
+    const std::vector<double>& x,
+    const std::size_t from,
+    const int B,
+    const std::vector<double>* t = nullptr,
+    const double tol = 0
+)
+{
+    estimate b = batchMeans(x, from, B);
+    estimate c = correlationTimeMean(x, from);
+    b.tau = c.tau;
+    b.tauUpper = c.tauUpper;
+    if
+    (
+        b.batches == B && c.trusted
+     && 5*c.tauUpper <= double(b.batchSize) && std::abs(b.lag1) < 0.5
+    )
+    {
+        b.trusted = true;
+        return b;
+    }
+    if (c.trusted && b.batches == B)
+    {
+        if (b.se > c.se)
+        {
+            c.halfWidth95 *= b.se/c.se;
+            c.se = b.se;
+        }
+        return c;
+    }
+    if (t && b.batches == B)
+    {
+        estimate s = c;
+        s.method = "spread";
+        const std::size_t n = x.size() - from;
+        double var = 0;
+        for (std::size_t i = from; i < x.size(); ++i)
+        {
+            var += (x[i] - c.mean)*(x[i] - c.mean);
+        }
+        s.se = std::max(std::sqrt(var/(n - 1)), b.se);
+        s.halfWidth95 = 1.96*s.se;
+        s.trusted = trendless(*t, x, from, B, t975(B - 2), tol);
+        return s;
+    }
+    b.trusted = false;
+    return b;
 }
 
 
