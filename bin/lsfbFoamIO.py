@@ -125,7 +125,8 @@ def read_time_series(case, name, file_name):
     postProcessing/<name>/<startTime>/<file_name>, each folder's rows up to
     the next folder's start time (a rerun from an earlier write repeats what
     followed it).  Returns (columns, array); the columns are the names of the
-    last header line that starts with '# time'."""
+    last header line that starts with '# time'.  A folder written by an older
+    solver with fewer columns gets NaN in the columns it lacks."""
     base = os.path.join(case, "postProcessing", name)
     folders = []
     for d in os.listdir(base) if os.path.isdir(base) else []:
@@ -146,7 +147,8 @@ def read_time_series(case, name, file_name):
                 v = [float(x) for x in line.split()]
                 if v[0] <= end + 1e-9:
                     rows.append(v)
-    return columns, np.array(rows)
+    width = max(len(columns), max((len(r) for r in rows), default=0))
+    return columns, np.array([r + [float("nan")] * (width - len(r)) for r in rows])
 
 
 def read_run_statistics(case):
@@ -154,7 +156,8 @@ def read_run_statistics(case):
     (postProcessing/lsfbDemFoam/<startTime>/run.dat) as a dict of arrays by
     column name: time, particles, particleMass(kg), bedHeight(m), epsMin,
     epsMax, contErrLocal, contErrCumulative, wallDEM(s), wallCoupling(s),
-    wallCFD(s), ghosts, migrated, rssMaxRank(MB), rssTotal(MB)."""
+    wallCFD(s), ghosts, migrated, rssMaxRank(MB), rssTotal(MB), and since 2026-12
+    heapInUseMaxRank(MB), demHeldMaxRank(MB)."""
     columns, d = read_time_series(case, "lsfbDemFoam", "run.dat")
     return {c: d[:, k] for k, c in enumerate(columns)}
 

@@ -46,6 +46,8 @@ Usage
 #include "OFstream.H"
 #include "memInfo.H"
 
+#include <malloc.h>
+
 #include <chrono>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -210,6 +212,21 @@ int main(int argc, char *argv[])
             const scalar rss = runMemory.update().rss()/1024.0;
             const scalar rssMax = returnReduce(rss, maxOp<scalar>());
             const scalar rssSum = returnReduce(rss, sumOp<scalar>());
+            // what the program holds on the heap (glibc's count over all
+            // arenas: in use, plus mmapped blocks), and of it the DEM's
+            // containers by capacity: a climb of the first that the second
+            // does not explain is a leak, the resident set also moving with
+            // the allocator's free pages
+            const struct mallinfo2 heap = mallinfo2();
+            const scalar heapMax = returnReduce
+            (
+                scalar(heap.uordblks + heap.hblkhd)/1048576.0, maxOp<scalar>()
+            );
+            const scalar demHeldMax = returnReduce
+            (
+                scalar(coupling.cloud().system().heldBytes())/1048576.0,
+                maxOp<scalar>()
+            );
             if (runStatsFile.valid())
             {
                 runStatsFile()
@@ -218,7 +235,8 @@ int main(int argc, char *argv[])
                     << ' ' << sumLocalContErr << ' ' << cumulativeContErr
                     << ' ' << wDEM << ' ' << wCpl << ' ' << wallCFD
                     << ' ' << ghosts << ' ' << migrated << ' ' << rssMax
-                    << ' ' << rssSum << endl;
+                    << ' ' << rssSum << ' ' << heapMax << ' ' << demHeldMax
+                    << endl;
             }
         }
         Info

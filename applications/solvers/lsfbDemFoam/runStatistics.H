@@ -4,7 +4,9 @@
 // A restart opens a new folder named by its start time; a reader takes each
 // folder's rows up to the next folder's start (bin/lsfbFoamIO.py,
 // read_run_statistics).  Written by the master; parallel values are global
-// (sums over the ranks; the memory: the largest rank and the sum).
+// (sums over the ranks; the memory: the largest rank and the sum; the heap
+// in use, glibc's mallinfo2, and the DEM containers' capacity,
+// dem::System::heldBytes, of the largest rank).
 autoPtr<OFstream> runStatsFile;
 if (Pstream::master())
 {
@@ -23,7 +25,8 @@ if (Pstream::master())
         << " are measured from it)" << nl
         << "# time particles particleMass(kg) bedHeight(m) epsMin epsMax"
         << " contErrLocal contErrCumulative wallDEM(s) wallCoupling(s)"
-        << " wallCFD(s) ghosts migrated rssMaxRank(MB) rssTotal(MB)" << endl;
+        << " wallCFD(s) ghosts migrated rssMaxRank(MB) rssTotal(MB)"
+        << " heapInUseMaxRank(MB) demHeldMaxRank(MB)" << endl;
     runStatsFile().precision(12);
 }
 memInfo runMemory;

@@ -348,6 +348,52 @@ void System::setGravity(const Vec3& g) {
 double System::rayleighTime() const { return impl_->rayleighTime(); }
 double System::maxSafeTimeStep() const { return impl_->maxSafeTimeStep(); }
 const Stats& System::stats() const { return impl_->stats; }
+std::size_t System::heldBytes() const {
+  std::size_t b = 0;
+  auto add = [&b](const auto& v) { b += v.capacity() * sizeof(v[0]); };
+  SystemImpl& s = *impl_;
+  s.forEachParticleArray([&](auto& a, unsigned) { add(a); });
+  for (const auto& wl : s.walls) {
+    add(wl.near);
+    add(wl.nearTriStart);
+    add(wl.nearTri);
+    add(wl.mesh.tri);
+    add(wl.mesh.binStart);
+    add(wl.mesh.binTri);
+  }
+  add(s.nbrStart);
+  add(s.nbrJ);
+  add(s.nbrHist);
+  add(s.rowBegin);
+  add(s.innerStart);
+  add(s.innerK);
+  add(s.innerJ);
+  add(s.innerI);
+  add(s.innerH);
+  add(s.xInner);
+  add(s.haloSendStart);
+  add(s.haloSendIdx);
+  add(s.haloRecvStart);
+  for (const auto& d : s.deferred) add(d);
+  for (const auto& v : s.haloScratch.send) add(v);
+  for (const auto& v : s.haloScratch.recv) add(v);
+  const auto& n = s.nbrScratch;
+  add(n.newToOld);
+  add(n.oldStart);
+  add(n.oldJ);
+  add(n.count);
+  add(n.oldHist);
+  add(n.xs);
+  add(n.rs);
+  add(n.keep);
+  add(n.weight);
+  for (const auto& r : n.rowsJ) add(r);
+  add(n.grid.start);
+  add(n.grid.items);
+  add(n.grid.cellOf);
+  add(n.grid.fill);
+  return b;
+}
 const Settings& System::settings() const { return impl_->settings; }
 int System::threads() const { return impl_->nThreads; }
 void System::setThreads(int n) {

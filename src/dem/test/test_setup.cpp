@@ -141,3 +141,33 @@ TEST(PackTool, WritesARestartThatLoads) {
   std::string msg((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
   EXPECT_NE(msg.find("count"), std::string::npos) << msg;
 }
+
+TEST(Memory, HeldBytesCountsTheParticleArraysAndTheNeighbourList) {
+  // a cubic lattice of touching spheres: the held bytes are at least the per-particle arrays
+  // (18 Vec3/double/int64 arrays: >= 8 bytes each per particle) and grow by at least the
+  // neighbour list's entries (an int and a Vec3 history each) once it is built
+  dem::Settings st;
+  st.gravity = Vec3::Zero();
+  st.threads = 1;
+  st.timeStep = 1e-6;
+  dem::System s(st);
+  const int mat = s.addMaterial(dem::Material{"glass", 2500, 1e7, 0.3, 0.5, 0.3, 0.0});
+  const double r = 1e-3;
+  const int n = 12;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k)
+        s.addParticle(Vec3(2 * r * i, 2 * r * j, 2 * r * k), Vec3::Zero(), r, mat);
+  const std::size_t N = s.size(), before = s.heldBytes();
+  EXPECT_GE(before, N * 18 * 8);
+  s.step();
+  const std::size_t after = s.heldBytes();
+  // each particle has at least 3 lattice neighbours with j > i away from the faces
+  const std::size_t pairs = 3 * (n - 1) * n * n;
+  EXPECT_GE(after, before + pairs * (sizeof(int) + sizeof(Vec3)));
+  std::printf("held bytes: %zu with %zu particles, %zu after the first list build\n", before, N,
+              after);
+  // steady: more steps with the same contacts reserve nothing more
+  for (int k = 0; k < 20; ++k) s.step();
+  EXPECT_EQ(s.heldBytes(), after);
+}

@@ -286,6 +286,11 @@ class System {
   std::vector<PlaneWall> planeWalls() const;
   const Stats& stats() const;
   const Settings& settings() const;
+  /// Bytes reserved by the system's containers (capacity, not size): the per-particle arrays,
+  /// the neighbour and inner lists with their tangential histories, the walls' lists, the
+  /// halo lists and the list builds' scratch. It grows when a list outgrows its capacity and
+  /// never shrinks: the memory a long run holds by design, next to the process's heap.
+  std::size_t heldBytes() const;
 
   // ---- energies (tests, logs) --------------------------------------------------
   double kineticEnergy() const;  ///< translational + rotational
