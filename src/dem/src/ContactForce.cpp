@@ -430,6 +430,9 @@ double SystemImpl::forces(double dtHistory, bool kick) {
   const int nr = int(rowBegin.size()) - 1;
   std::vector<std::size_t> pc(nr, 0), wc(nr, 0);
   std::vector<double> po(nr, 0), wo(nr, 0), tp(nr, 0), tw(nr, 0);
+  const std::size_t nw = walls.size();
+  std::vector<Vec3>& load = wallLoadScratch;  // per range and wall (kept: no allocation)
+  load.resize(nr * nw);
 #pragma omp parallel num_threads(nThreads)
   {
 #pragma omp for schedule(static, 1)
@@ -437,7 +440,7 @@ double SystemImpl::forces(double dtHistory, bool kick) {
       const auto c0 = std::chrono::steady_clock::now();
       pairRange(rg, dtHistory, pc[rg], po[rg]);
       const auto c1 = std::chrono::steady_clock::now();
-      wallRange(rg, dtHistory, wc[rg], wo[rg]);
+      wallRange(rg, dtHistory, wc[rg], wo[rg], load.data() + rg * nw);
       const auto c2 = std::chrono::steady_clock::now();
       tp[rg] = std::chrono::duration<double>(c1 - c0).count();
       tw[rg] = std::chrono::duration<double>(c2 - c1).count();
@@ -461,6 +464,14 @@ double SystemImpl::forces(double dtHistory, bool kick) {
     stats.wallContacts += wc[rg];
     stats.maxOverlapRatio = std::max(stats.maxOverlapRatio, std::max(po[rg], wo[rg]));
   }
+  // the walls' loads, summed in range order (deterministic for a given thread count)
+  if (wallLoadSum.size() != nw) {
+    wallLoadSum.assign(nw, Vec3::Zero());
+    wallLoadSamples = 0;
+  }
+  for (int rg = 0; rg < nr; ++rg)
+    for (std::size_t w = 0; w < nw; ++w) wallLoadSum[w] += load[rg * nw + w];
+  ++wallLoadSamples;
   timings.pairs += tPairs;
   timings.walls += tWalls;
   return tPairs + tWalls;

@@ -426,6 +426,23 @@ std::vector<System::PlaneWall> System::planeWalls() const {
   return planes;
 }
 
+std::vector<System::WallLoad> System::wallLoads(bool reset) {
+  SystemImpl& s = *impl_;
+  std::vector<WallLoad> out;
+  for (std::size_t w = 0; w < s.walls.size(); ++w) {
+    const bool have = w < s.wallLoadSum.size() && s.wallLoadSamples > 0;
+    out.push_back(WallLoad{s.walls[w].name,
+                           have ? Vec3(s.wallLoadSum[w] / double(s.wallLoadSamples))
+                                : Vec3(Vec3::Zero()),
+                           have ? s.wallLoadSamples : 0});
+  }
+  if (reset) {
+    for (auto& l : s.wallLoadSum) l.setZero();
+    s.wallLoadSamples = 0;
+  }
+  return out;
+}
+
 double System::kineticEnergy() const {
   const SystemImpl& s = *impl_;
   double e = 0;

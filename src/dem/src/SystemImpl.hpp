@@ -240,6 +240,11 @@ class SystemImpl {
     CellGrid grid;
   } nbrScratch;
   std::vector<PairScratch> pairScratch;
+  /// force of the particles on each wall summed over the force evaluations since the last
+  /// System::wallLoads(reset), and their number (not state: a restart starts a new sum)
+  std::vector<Vec3> wallLoadSum;
+  std::uint64_t wallLoadSamples = 0;
+  std::vector<Vec3> wallLoadScratch;  ///< per row range and wall, of one force evaluation
 
   // ---- operations ----------------------------------------------------------------------------
   std::size_t size() const { return x.size(); }
@@ -308,7 +313,9 @@ class SystemImpl {
   double pairElasticEnergy() const;
 
   // Walls.cpp
-  void wallRange(int range, double dt, std::size_t& contacts, double& maxOv);
+  /// The walls' contacts of row range `range`; load[w] gets the force the particles exert on
+  /// wall w (the sum of the reactions).
+  void wallRange(int range, double dt, std::size_t& contacts, double& maxOv, Vec3* load);
   double wallElasticEnergy() const;
   void checkWalls() const;
 

@@ -72,7 +72,8 @@ inline void wallGeometry(const Wall& wl, const SystemImpl& s, int k, int i, doub
 }
 
 template <bool kRolling>
-void wallKernel(SystemImpl& s, Wall& wl, int k0, int k1, double dt, std::size_t& cnt, double& mo) {
+void wallKernel(SystemImpl& s, Wall& wl, int k0, int k1, double dt, std::size_t& cnt, double& mo,
+                Vec3& load) {
   const PairConstants* table = s.pairTable.data();
   const std::size_t nm = s.materials.size();
   const int* near = wl.near.data();
@@ -108,6 +109,7 @@ void wallKernel(SystemImpl& s, Wall& wl, int k0, int k1, double dt, std::size_t&
                           mi, ri, 0.0, dn, n, u, s.w[i], h, dt, kRolling);
     h = c.history;
     s.f[i] += c.force;
+    load -= c.force;
     s.t[i] += c.torqueI;
     ++s.contactCount[i];
     ++cnt;
@@ -117,19 +119,22 @@ void wallKernel(SystemImpl& s, Wall& wl, int k0, int k1, double dt, std::size_t&
 
 }  // namespace
 
-void SystemImpl::wallRange(int range, double dt, std::size_t& contacts, double& maxOv) {
+void SystemImpl::wallRange(int range, double dt, std::size_t& contacts, double& maxOv,
+                           Vec3* load) {
   // the near-lists are sorted by particle: this range's entries are one contiguous block
   contacts = 0;
   maxOv = 0;
   const int b0 = rowBegin[range], b1 = rowBegin[range + 1];
   const bool rolling = settings.rollingModel == "constantTorque";
-  for (auto& wl : walls) {
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    Wall& wl = walls[w];
+    load[w].setZero();
     const int k0 = int(std::lower_bound(wl.near.begin(), wl.near.end(), b0) - wl.near.begin());
     const int k1 = int(std::lower_bound(wl.near.begin(), wl.near.end(), b1) - wl.near.begin());
     if (rolling)
-      wallKernel<true>(*this, wl, k0, k1, dt, contacts, maxOv);
+      wallKernel<true>(*this, wl, k0, k1, dt, contacts, maxOv, load[w]);
     else
-      wallKernel<false>(*this, wl, k0, k1, dt, contacts, maxOv);
+      wallKernel<false>(*this, wl, k0, k1, dt, contacts, maxOv, load[w]);
   }
 }
 

@@ -74,6 +74,24 @@ TEST(PackedBed, AluminaUnderGravity1e5Steps) {
   EXPECT_GE(b.solidFraction, 0.55);
   EXPECT_LE(b.solidFraction, 0.64);
   EXPECT_GT(b.contactsPerParticle, 4.0);
+  // the walls carry the bed's weight (a balance of the bed at rest): the loads of the floor and
+  // the cylinder, averaged over 5000 more steps, sum to M g; the floor carries most of it, the
+  // cylinder the wall friction of the Janssen effect
+  double M = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) M += s.masses()[i];
+  s.wallLoads(true);
+  s.advance(5000 * 1e-5);
+  double sumZ = 0;
+  for (const auto& l : s.wallLoads(false)) {
+    std::printf("  wall '%s': load (%.4g, %.4g, %.4g) N over %llu force evaluations\n",
+                l.name.c_str(), l.force[0], l.force[1], l.force[2],
+                static_cast<unsigned long long>(l.samples));
+    sumZ += l.force[2];
+    EXPECT_GE(l.samples, 5000u);
+  }
+  const double W = M * -s.settings().gravity[2];
+  std::printf("  sum of the walls' vertical loads %.6g N, weight M g %.6g N\n", -sumZ, W);
+  EXPECT_NEAR(-sumZ / W, 1.0, 1e-3);
   (void)d;
 }
 

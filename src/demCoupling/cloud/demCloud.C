@@ -288,6 +288,7 @@ void Foam::lsfb::demCloud::advance(const scalar dtCFD)
     {
         try
         {
+            system_->wallLoads(true);
             system_->advance(dtCFD);
         }
         catch (const dem::Error& err)
@@ -296,6 +297,21 @@ void Foam::lsfb::demCloud::advance(const scalar dtCFD)
                 << "DEM advance at t = " << mesh_.time().value() << ": "
                 << err.what() << exit(FatalError);
         }
+        // the walls' loads over this advance (the same walls on every rank)
+        const std::vector<dem::System::WallLoad> loads =
+            system_->wallLoads(false);
+        wallNames_.setSize(label(loads.size()));
+        wallLoads_.setSize(label(loads.size()));
+        forAll(wallLoads_, w)
+        {
+            wallNames_[w] = loads[w].name;
+            wallLoads_[w] = vector
+            (
+                loads[w].force[0], loads[w].force[1], loads[w].force[2]
+            );
+        }
+        Pstream::listCombineGather(wallLoads_, plusEqOp<vector>());
+        Pstream::listCombineScatter(wallLoads_);
     }
 
     const label nNow = Pstream::parRun() ? globalSize() : size();

@@ -96,6 +96,11 @@ class demCloud
         //- Particles attached to their nearest cell in the last locate()
         label nSnapped_;
 
+        //- The DEM walls' names and the mean force of the particles on each
+        //  over the last advance (summed over the ranks)
+        wordList wallNames_;
+        List<vector> wallLoads_;
+
         //- Largest particle diameter [m]
         scalar dMax_;
 
@@ -277,6 +282,18 @@ public:
         //- A DEM plane wall by name (false: none), e.g. the floating wall
         //  that the smoothing barriers refer to
         bool planeWall(const word& name, vector& point, vector& normal) const;
+
+        //- The mean force of the particles on each DEM wall over the last
+        //  advance() (the sum of the contact reactions, over the ranks),
+        //  walls in the order of the DEM; empty before the first advance
+        const wordList& wallNames() const
+        {
+            return wallNames_;
+        }
+        const List<vector>& wallLoads() const
+        {
+            return wallLoads_;
+        }
 
         //- Total particle mass [kg] and solid volume [m3]
         scalar totalMass() const;

@@ -205,8 +205,6 @@ void Foam::functionObjects::bedStatistics::buildGeometry()
           : zLow + (s + 0.5)*dz_;
     }
 
-    readPrevious();
-
     // Fig. 4's channelling measure: cells within 0.4 R of the axis and the
     // cells on the wall patches (as bin/lsfbBedProfiles)
     isWallCell_.setSize(mesh_.nCells(), false);
@@ -242,9 +240,14 @@ void Foam::functionObjects::bedStatistics::buildGeometry()
             << "# bedStatistics: floor " << floor_ << " m, area " << area_
             << " m2, slices " << dz_ << " m, bed top: " << percentile_
             << "th percentile of z + r" << nl
+            << "# centreToWall: Uz within 0.4 R over Uz of the wall cells, 1 cm"
+            << " about mid-bed (Fig. 4); floorLoad: the particles' downward"
+            << " force on the wall 'floating' over the buoyant weight (eq. 35"
+            << " times the area); wallLoad: the same on the other walls (the"
+            << " column's friction), both averaged over the DEM sub-steps" << nl
             << "# time bedHeight epsHeight(eq36) epsSlope(eq37) dP(Pa)"
-            << " dPeq35(Pa) centreToWall(Uz within 0.4 R / Uz of the wall"
-            << " cells, 1 cm about mid-bed; Fig. 4)" << endl;
+            << " dPeq35(Pa) centreToWall floorLoad wallLoad"
+            << endl;
     }
     geometryDone_ = true;
 }
@@ -257,7 +260,7 @@ void Foam::functionObjects::bedStatistics::readPrevious()
     const fileName dir(time_.globalPath()/functionObject::outputPrefix/name());
     const scalar tStart = time_.startTime().value();
     const scalar tol = 0.5*time_.deltaTValue();
-    std::vector<std::array<double, 7>> rows;
+    std::vector<std::array<double, 9>> rows;
     for (const fileName& sub : readDir(dir, fileName::DIRECTORY))
     {
         IFstream is(dir/sub/"bed.dat");
@@ -273,15 +276,16 @@ void Foam::functionObjects::bedStatistics::readPrevious()
                 continue;
             }
             std::istringstream ls(line);
-            std::array<double, 7> r;
-            r[6] = NaN();
+            std::array<double, 9> r;
+            r[6] = r[7] = r[8] = NaN();
             bool ok = true;
             for (std::size_t k = 0; k < r.size(); ++k)
             {
                 std::string tok;
                 if (!(ls >> tok))
                 {
-                    ok = (k >= 6);  // files without the centre/wall column
+                    // files without the centre/wall or the load columns
+                    ok = (k >= 6);
                     break;
                 }
                 r[k] = std::strtod(tok.c_str(), nullptr);
@@ -295,12 +299,12 @@ void Foam::functionObjects::bedStatistics::readPrevious()
     std::sort
     (
         rows.begin(), rows.end(),
-        [](const std::array<double, 7>& a, const std::array<double, 7>& b)
+        [](const std::array<double, 9>& a, const std::array<double, 9>& b)
         {
             return a[0] < b[0];
         }
     );
-    for (const std::array<double, 7>& r : rows)
+    for (const std::array<double, 9>& r : rows)
     {
         if (!t_.empty() && r[0] < t_.back() + tol)
         {
@@ -313,7 +317,31 @@ void Foam::functionObjects::bedStatistics::readPrevious()
         dP_.push_back(r[4]);
         dP35_.push_back(r[5]);
         centreToWall_.push_back(r[6]);
+        floorLoad_.push_back(r[7]);
+        wallLoad_.push_back(r[8]);
         update(true);
+    }
+
+    // The series for the whole run, reserved now: the monitor's memory is
+    // then flat (no capacity doubling part-way through a long run; 72 bytes
+    // per coupling step), up to 500,000 steps beyond which they grow as usual
+    {
+        const scalar dt = time_.deltaTValue();
+        const scalar steps =
+            dt > 0 ? (time_.endTime().value() - time_.value())/dt + 2 : 0;
+        const std::size_t n =
+            t_.size() + std::size_t(std::min(std::max(steps, scalar(0)), scalar(5e5)));
+        for
+        (
+            std::vector<double>* v :
+            {
+                &t_, &H_, &epsHeight_, &epsSlope_, &dP_, &dP35_,
+                &centreToWall_, &floorLoad_, &wallLoad_
+            }
+        )
+        {
+            v->reserve(n);
+        }
     }
     if (!t_.empty())
     {
@@ -549,9 +577,33 @@ bool Foam::functionObjects::bedStatistics::execute()
         }
     }
 
+    // The walls' loads (the mean over the last DEM advance): the part of
+    // the bed's buoyant weight that rests on the floor and the column
+    // instead of the fluid (a bed not fully fluidized)
+    scalar floorLoad = NaN(), wallLoad = 0;
+    const scalar Wb = dP35*area_;
+    forAll(cloud.wallLoads(), w)
+    {
+        const scalar down = -cloud.wallLoads()[w].z()/Wb;
+        if (cloud.wallNames()[w] == "floating")
+        {
+            floorLoad = down;
+        }
+        else
+        {
+            wallLoad += down;
+        }
+    }
+    if (cloud.wallLoads().empty())
+    {
+        wallLoad = NaN();
+    }
+
     const scalar t = time_.value();
     t_.push_back(t);
     centreToWall_.push_back(cw);
+    floorLoad_.push_back(floorLoad);
+    wallLoad_.push_back(wallLoad);
     H_.push_back(H);
     epsHeight_.push_back(epsH);
     epsSlope_.push_back(epsSlope);
@@ -562,7 +614,8 @@ bool Foam::functionObjects::bedStatistics::execute()
     {
         bedFile_()
             << t << ' ' << H << ' ' << epsH << ' ' << epsSlope << ' '
-            << dP << ' ' << dP35 << ' ' << cw << endl;
+            << dP << ' ' << dP35 << ' ' << cw << ' ' << floorLoad << ' '
+            << wallLoad << endl;
     }
 
     update(false);
@@ -670,6 +723,8 @@ void Foam::functionObjects::bedStatistics::writeSteady() const
     row("epsSlope", epsSlope_);
     row("dP", dP_);
     row("centreToWall", centreToWall_);
+    row("floorLoad", floorLoad_);
+    row("wallLoad", wallLoad_);
     os  << "dPeq35 " << dP35_.back() << nl;
 }
 

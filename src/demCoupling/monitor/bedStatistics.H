@@ -20,6 +20,11 @@ Description
       - the channelling measure of Fig. 4: the interstitial Uz of the cells
         within 0.4 R of the axis over that of the cells on the wall, both
         within one slice of the bed's middle height;
+      - the part of the buoyant weight (eq. 35 times A) that the particles'
+        contacts put on the floating wall (floorLoad) and on the other
+        walls (wallLoad), averaged over the DEM sub-steps: a bed not fully
+        fluidized rests partly on the floor, and floorLoad + wallLoad +
+        dP/eq. 35 = 1 in the mean;
 
     detects pseudo-steady state (the onset is the end of the bed height's
     transient by the marginal standard error rule, MSER, and the window from
@@ -127,6 +132,9 @@ class bedStatistics
 
         std::vector<double> t_, H_, epsHeight_, epsSlope_, dP_, dP35_;
         std::vector<double> centreToWall_;
+        //- the particles' vertical load on the floating wall and on the
+        //  other walls (the column), over the buoyant weight (eq. 35 x A)
+        std::vector<double> floorLoad_, wallLoad_;
         scalar onset_;
         word status_;
         bool stopping_;

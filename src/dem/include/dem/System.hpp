@@ -284,6 +284,16 @@ class System {
     Vec3 point, normal;
   };
   std::vector<PlaneWall> planeWalls() const;
+  /// The force the particles exert on a wall (the sum of its contacts' reactions; a bed at
+  /// rest on a floor loads it with its weight), averaged over the force evaluations since the
+  /// last call with reset = true (or since construction / restart), walls in the order added.
+  /// On a decomposed system: this rank's particles only.
+  struct WallLoad {
+    std::string name;
+    Vec3 force;
+    std::uint64_t samples;  ///< force evaluations averaged
+  };
+  std::vector<WallLoad> wallLoads(bool reset);
   const Stats& stats() const;
   const Settings& settings() const;
   /// Bytes reserved by the system's containers (capacity, not size): the per-particle arrays,
