@@ -15,9 +15,11 @@
 //     correlation-time estimate takes over and its 95 % interval covers mu
 //     in ~95 % of the seeds it accepts;
 //   - a slow drift below the tolerance is bounded by the spread, one above
-//     it is not.
+//     it is not;
+//   - a series with NaN has no answer and raises no floating-point trap.
 #include "steadyStateStatistics.H"
 
+#include <cfenv>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -247,6 +249,24 @@ int main()
         check(double(trustedLoose)/seeds > 0.95, "drift 8e-4 < tolerance 3e-3: trusted (fraction)", double(trustedLoose)/seeds, 0.95, 1);
         check(double(trustedTight)/seeds < 0.1, "drift 8e-4 > tolerance 1e-4: trusted by spread (fraction)", double(trustedTight)/seeds, 0, 0.1);
         std::printf("    (estimated by the spread in %d of %d seeds, the rest by the correlation time)\n", spread, seeds);
+    }
+
+    // 8. A series with values that are not finite (the load columns of a run
+    //    continued from an older bed.dat): no answer, and no floating-point
+    //    trap on the way (the solver runs with FOAM_SIGFPE: invalid
+    //    operations trap, as here)
+    {
+        feenableexcept(FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW);
+        std::mt19937_64 rng(14);
+        auto x = ar1(rng, 4000, 0.0, 0.9, 1e-3);
+        std::vector<double> t(x.size());
+        for (std::size_t i = 0; i < x.size(); ++i) t[i] = 2e-3*(i + 1);
+        for (std::size_t i = 0; i < 1500; ++i) x[i] = std::nan("");
+        const ss::estimate e = ss::steadyMean(x, 0, 5, &t, 1e-3);
+        const ss::estimate f = ss::steadyMean(x, 1500, 5, &t, 1e-3);
+        fedisableexcept(FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW);
+        check(std::isnan(e.mean) && !e.trusted, "NaN in the window: no answer, not trusted", e.trusted, 0, 0);
+        check(std::isfinite(f.mean) && f.trusted, "  ... the finite part from its start: an answer", f.trusted, 1, 1);
     }
 
     std::printf("%s\n", failures ? "steadyStateSeries: FAILED" : "steadyStateSeries: all passed");

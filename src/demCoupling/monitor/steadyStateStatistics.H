@@ -307,7 +307,9 @@ inline estimate correlationTimeMean
         c.tau*(1 + 2*std::sqrt(2*(2*double(c.window) + 1)/double(n)));
     e.mean = mean;
     e.se = std::sqrt(2*tauU*var/n);
-    e.halfWidth95 = t975(std::max(1, int(n/(2*tauU)) - 1))*e.se;
+    const double dof = n/(2*tauU) - 1;
+    e.halfWidth95 =
+        std::isfinite(dof) ? t975(int(std::max(1.0, std::min(dof, 1e6))))*e.se : HUGE_VAL;
     e.samples = n;
     e.batchSize = 1;
     e.batches = int(std::min<std::size_t>(n, 1000000));
@@ -414,6 +416,21 @@ inline estimate steadyMean
     const double tol = 0
 )
 {
+    // a series with a value that is not finite (a column that an older
+    // bed.dat lacks, a ratio with nothing to divide by) has no answer; its
+    // statistics are not computed (a NaN converted to an integer would trap
+    // under FOAM_SIGFPE)
+    for (std::size_t i = from; i < x.size(); ++i)
+    {
+        if (!std::isfinite(x[i]))
+        {
+            estimate e;
+            e.mean = std::nan("");
+            e.samples = x.size() - from;
+            e.method = "notFinite";
+            return e;
+        }
+    }
     estimate b = batchMeans(x, from, B);
     estimate c = correlationTimeMean(x, from);
     b.tau = c.tau;
