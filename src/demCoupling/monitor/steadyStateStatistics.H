@@ -214,6 +214,8 @@ struct correlation
     double tau = HUGE_VAL;      // integrated autocorrelation time [samples]
     bool found = false;         // window M >= c tau(M) reached within maxLag
     std::size_t window = 0;     // Sokal's window M (lags summed)
+    double mean = 0;            // mean of the series
+    double sumSquares = 0;      // sum of squared deviations from it (n var)
 };
 
 
@@ -240,6 +242,8 @@ inline correlation integratedTime
     {
         c0 += (x[i] - mean)*(x[i] - mean);
     }
+    r.mean = mean;
+    r.sumSquares = c0;
     if (c0 <= 0)
     {
         r.tau = 0.5;
@@ -293,19 +297,11 @@ inline estimate correlationTimeMean
     {
         return e;
     }
-    double mean = 0;
-    for (std::size_t i = from; i < x.size(); ++i) mean += x[i];
-    mean /= n;
-    double var = 0;
-    for (std::size_t i = from; i < x.size(); ++i)
-    {
-        var += (x[i] - mean)*(x[i] - mean);
-    }
-    var /= (n - 1);
     const correlation c = integratedTime(x, from, n/2);
+    const double var = c.sumSquares/(n - 1);
     const double tauU =
         c.tau*(1 + 2*std::sqrt(2*(2*double(c.window) + 1)/double(n)));
-    e.mean = mean;
+    e.mean = c.mean;
     e.se = std::sqrt(2*tauU*var/n);
     const double dof = n/(2*tauU) - 1;
     e.halfWidth95 =
