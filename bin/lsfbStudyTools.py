@@ -22,15 +22,27 @@ def pack_input(template, count, H, threads, D=None):
 
 def shell(cmd, cwd, log=None, who="study"):
     """Run cmd in bash in cwd with the project's environment (etc/bashrc); its output goes to
-    the file log in cwd (appended) or nowhere. A failure stops the study naming the command."""
+    the file log in cwd (appended) or nowhere. A failure stops the study naming the command.
+    The command runs in its own process group: a study that stops (SIGTERM made SystemExit,
+    Ctrl-C) ends it and what it started (the solver) too, instead of leaving them running."""
     import os
+    import signal
     import subprocess
     top = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     env = f". {top}/etc/bashrc > /dev/null 2>&1 && "
     with open(os.path.join(cwd, log), "a") if log else open(os.devnull, "w") as out:
-        r = subprocess.run(["bash", "-c", env + cmd], cwd=cwd, stdout=out,
-                           stderr=subprocess.STDOUT)
-    if r.returncode:
+        p = subprocess.Popen(["bash", "-c", env + cmd], cwd=cwd, stdout=out,
+                             stderr=subprocess.STDOUT, start_new_session=True)
+        try:
+            rc = p.wait()
+        except BaseException:
+            try:
+                os.killpg(p.pid, signal.SIGTERM)
+            except ProcessLookupError:
+                pass
+            p.wait()
+            raise
+    if rc:
         raise SystemExit(f"{who}: '{cmd}' failed in {cwd}" + (f" (log {log})" if log else ""))
 
 
