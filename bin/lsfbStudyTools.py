@@ -144,6 +144,28 @@ def steady_row(case):
                 wall_s=round(wall, 1), status=" ".join(st["status"]))
 
 
+def campaign_point(bed, Q):
+    """The validation campaign's converged point of `bed` at flow rate Q [L/min] with Rong drag
+    and lift at the fast preset that started from the packed bed, as the STEADY_FIELDS of a
+    results row plus `source`; None if the campaign has none.  Such a point is the reference
+    run of the studies that vary one thing on the paper's bed (mesh, size distribution): the
+    same tutorial, packed bed (tutorial_packed_bed), mesh (lsfbColumnMesh as shipped) and
+    monitor (5 batch means, 2 s at least), so it is not run twice."""
+    import csv
+    import os
+    top = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    path = os.path.join(top, "validation", f"{bed}Bed", "results", "summary.csv")
+    if not os.path.isfile(path):
+        return None
+    for c in csv.DictReader(open(path)):
+        if (c["bed"], c["drag"], c["preset"], c["start"], c["status"]) == \
+                (bed, "Rong", "fast", "packed", "converged") and float(c["flowRate_Lpm"]) == Q:
+            r = {k: c[k] for k in STEADY_FIELDS if k in c}
+            r.update(t_onset=c["t_steady"], source=f"validation/{bed}Bed campaign")
+            return r
+    return None
+
+
 def write_result_row(path, fields, keys, new):
     """Put row `new` into the CSV at path (columns `fields`), replacing the row with the same
     values of `keys`; rows sorted by the keys."""
