@@ -157,7 +157,8 @@ def read_run_statistics(case):
     column name: time, particles, particleMass(kg), bedHeight(m), epsMin,
     epsMax, contErrLocal, contErrCumulative, wallDEM(s), wallCoupling(s),
     wallCFD(s), ghosts, migrated, rssMaxRank(MB), rssTotal(MB), and since 2026-12
-    heapInUseMaxRank(MB), demHeldMaxRank(MB)."""
+    heapInUseMaxRank(MB), demHeldMaxRank(MB), peakOverlapRatio (the deepest contact of the
+    step over the diameter) and kineticEnergy(J) of the particles."""
     columns, d = read_time_series(case, "lsfbDemFoam", "run.dat")
     return {c: d[:, k] for k, c in enumerate(columns)}
 

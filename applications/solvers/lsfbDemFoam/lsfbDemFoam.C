@@ -227,6 +227,8 @@ int main(int argc, char *argv[])
                 scalar(coupling.cloud().system().heldBytes())/1048576.0,
                 maxOp<scalar>()
             );
+            const scalar peakOverlap = coupling.cloud().peakOverlapRatio();
+            const scalar kinetic = coupling.cloud().kineticEnergy();
             if (runStatsFile.valid())
             {
                 runStatsFile()
@@ -236,6 +238,21 @@ int main(int argc, char *argv[])
                     << ' ' << wDEM << ' ' << wCpl << ' ' << wallCFD
                     << ' ' << ghosts << ' ' << migrated << ' ' << rssMax
                     << ' ' << rssSum << ' ' << heapMax << ' ' << demHeldMax
+                    << ' ' << peakOverlap << ' ' << kinetic << endl;
+            }
+            // Hertz's law is a small-strain law; a contact this deep means a
+            // time step that lets particles run into each other between
+            // steps (or a bed squeezed far beyond its weight): said once
+            if (peakOverlap > overlapWarning && !overlapWarned)
+            {
+                overlapWarned = true;
+                WarningInFunction
+                    << "a contact overlaps by " << peakOverlap
+                    << " of the particle diameter at t = " << runTime.timeName()
+                    << " s (more than " << overlapWarning << "): dt_DEM = "
+                    << coupling.cloud().timeStep() << " s may be too large"
+                    << " for the contacts (constant/demProperties timeStep);"
+                    << " run.dat column peakOverlapRatio has it every step"
                     << endl;
             }
         }

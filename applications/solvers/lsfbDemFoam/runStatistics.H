@@ -6,7 +6,10 @@
 // read_run_statistics).  Written by the master; parallel values are global
 // (sums over the ranks; the memory: the largest rank and the sum; the heap
 // in use, glibc's mallinfo2, and the DEM containers' capacity,
-// dem::System::heldBytes, of the largest rank).
+// dem::System::heldBytes, of the largest rank); the largest overlap over the
+// diameter in the coupling step's contacts (every DEM step) and the particles'
+// kinetic energy, translational and rotational: where a time step too large
+// shows first.
 autoPtr<OFstream> runStatsFile;
 if (Pstream::master())
 {
@@ -26,7 +29,11 @@ if (Pstream::master())
         << "# time particles particleMass(kg) bedHeight(m) epsMin epsMax"
         << " contErrLocal contErrCumulative wallDEM(s) wallCoupling(s)"
         << " wallCFD(s) ghosts migrated rssMaxRank(MB) rssTotal(MB)"
-        << " heapInUseMaxRank(MB) demHeldMaxRank(MB)" << endl;
+        << " heapInUseMaxRank(MB) demHeldMaxRank(MB) peakOverlapRatio"
+        << " kineticEnergy(J)" << endl;
     runStatsFile().precision(12);
 }
 memInfo runMemory;
+// the overlap over the diameter beyond which the solver warns (once)
+const scalar overlapWarning = 0.05;
+bool overlapWarned = false;

@@ -464,6 +464,7 @@ double SystemImpl::forces(double dtHistory, bool kick) {
     stats.wallContacts += wc[rg];
     stats.maxOverlapRatio = std::max(stats.maxOverlapRatio, std::max(po[rg], wo[rg]));
   }
+  peakOverlap = std::max(peakOverlap, stats.maxOverlapRatio);
   // the walls' loads, summed in range order (deterministic for a given thread count)
   if (wallLoadSum.size() != nw) {
     wallLoadSum.assign(nw, Vec3::Zero());

@@ -443,6 +443,12 @@ std::vector<System::WallLoad> System::wallLoads(bool reset) {
   return out;
 }
 
+double System::peakOverlapRatio(bool reset) {
+  const double p = impl_->peakOverlap;
+  if (reset) impl_->peakOverlap = 0;
+  return p;
+}
+
 double System::kineticEnergy() const {
   const SystemImpl& s = *impl_;
   double e = 0;

@@ -245,6 +245,9 @@ class SystemImpl {
   std::vector<Vec3> wallLoadSum;
   std::uint64_t wallLoadSamples = 0;
   std::vector<Vec3> wallLoadScratch;  ///< per row range and wall, of one force evaluation
+  /// largest overlap / (r_i + r_j) of the force evaluations since the last
+  /// System::peakOverlapRatio(reset) (not state either)
+  double peakOverlap = 0;
 
   // ---- operations ----------------------------------------------------------------------------
   std::size_t size() const { return x.size(); }

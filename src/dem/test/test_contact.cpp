@@ -331,3 +331,35 @@ TEST(ImplicitDrag, MeanDragForceBalancesMomentum) {
   const Vec3 impulse = (s.dragForces()[0] + m * st.gravity) * 1e-3;
   EXPECT_LT((dp - impulse).norm(), 1e-15 + 1e-12 * dp.norm());
 }
+
+// The peak overlap of an elastic head-on impact against Hertz theory: the kinetic energy of
+// the relative motion, m* v^2 / 2, is stored at the deepest point as the elastic energy of
+// F = 4/3 Y* sqrt(R*) delta^(3/2), i.e. 8/15 Y* sqrt(R*) delta^(5/2), so
+// delta_max = (15 m* v^2 / (16 Y* sqrt(R*)))^(2/5) (Johnson, Contact Mechanics, sec. 11.1).
+// After the particles separate the last step's overlap is gone; the peak keeps it until reset.
+TEST(PeakOverlap, ElasticImpactMatchesHertz) {
+  const double r = 0.5 * 3.09e-3, v = 0.5;
+  const double m = sphereMass(r, 3586.0), mStar = 0.5 * m, rStar = 0.5 * r;
+  const double yS = yStar(1e7, 0.3);
+  const double tc = hertzContactTime(mStar, rStar, yS, v);
+  dem::Settings st;
+  st.timeStep = tc / 2000;
+  st.gravity = Vec3::Zero();
+  st.threads = 1;
+  dem::System s(st);
+  const int mat = s.addMaterial(alumina(1.0, 0.1, 0.0));
+  s.addParticle(Vec3(0, 0, 0), Vec3(0, 0, 0.5 * v), r, mat);
+  s.addParticle(Vec3(0, 0, 2.4 * r), Vec3(0, 0, -0.5 * v), r, mat);
+  EXPECT_EQ(s.peakOverlapRatio(true), 0.0);
+  // until well after the contact (it starts after 0.4 r / v and lasts tc)
+  const int steps = int((0.4 * r / v + 2 * tc) / st.timeStep);
+  for (int k = 0; k < steps; ++k) s.step();
+  const double deltaMax = std::pow(15 * mStar * v * v / (16 * yS * std::sqrt(rStar)), 0.4);
+  const double peak = s.peakOverlapRatio(false);
+  std::printf("peak overlap / d: %.6e, Hertz %.6e (error %.2e); last step %.3e\n", peak,
+              deltaMax / (2 * r), peak / (deltaMax / (2 * r)) - 1, s.stats().maxOverlapRatio);
+  EXPECT_NEAR(peak / (deltaMax / (2 * r)), 1.0, 1e-3);
+  EXPECT_LE(s.stats().maxOverlapRatio, 0.0);  // separated: the last step has no overlap
+  EXPECT_EQ(s.peakOverlapRatio(true), peak);  // reading without reset kept it
+  EXPECT_EQ(s.peakOverlapRatio(false), 0.0);  // the reset cleared it
+}

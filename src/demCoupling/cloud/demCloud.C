@@ -289,6 +289,7 @@ void Foam::lsfb::demCloud::advance(const scalar dtCFD)
         try
         {
             system_->wallLoads(true);
+            system_->peakOverlapRatio(true);
             system_->advance(dtCFD);
         }
         catch (const dem::Error& err)
@@ -312,6 +313,8 @@ void Foam::lsfb::demCloud::advance(const scalar dtCFD)
         }
         Pstream::listCombineGather(wallLoads_, plusEqOp<vector>());
         Pstream::listCombineScatter(wallLoads_);
+        peakOverlap_ =
+            returnReduce(scalar(system_->peakOverlapRatio(false)), maxOp<scalar>());
     }
 
     const label nNow = Pstream::parRun() ? globalSize() : size();

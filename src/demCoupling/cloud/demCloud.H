@@ -101,6 +101,10 @@ class demCloud
         wordList wallNames_;
         List<vector> wallLoads_;
 
+        //- The largest overlap / diameter of the last advance (over its
+        //  DEM steps and the ranks)
+        scalar peakOverlap_ = 0;
+
         //- Largest particle diameter [m]
         scalar dMax_;
 
@@ -294,6 +298,18 @@ public:
         {
             return wallLoads_;
         }
+
+        //- The largest overlap over the particle diameter in the contacts
+        //  of the last advance(), every DEM step and rank (how well dt_DEM
+        //  resolves the hardest contact); 0 before the first advance
+        scalar peakOverlapRatio() const
+        {
+            return peakOverlap_;
+        }
+
+        //- Kinetic energy of the particles, translational and rotational
+        //  [J], summed over the ranks
+        scalar kineticEnergy() const;
 
         //- Total particle mass [kg] and solid volume [m3]
         scalar totalMass() const;

@@ -216,6 +216,12 @@ Foam::scalar Foam::lsfb::demCloud::totalMass() const
 }
 
 
+Foam::scalar Foam::lsfb::demCloud::kineticEnergy() const
+{
+    return returnReduce(scalar(system_->kineticEnergy()), sumOp<scalar>());
+}
+
+
 Foam::scalar Foam::lsfb::demCloud::totalVolume() const
 {
     scalar V = 0;

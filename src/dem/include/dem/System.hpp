@@ -294,6 +294,11 @@ class System {
     std::uint64_t samples;  ///< force evaluations averaged
   };
   std::vector<WallLoad> wallLoads(bool reset);
+  /// The largest overlap over the diameter (pairs: over r_i + r_j) of the force evaluations
+  /// since the last call with reset = true (or since construction / restart): how well the
+  /// time step resolves the hardest contact of an interval (Stats::maxOverlapRatio is the
+  /// last step's only). On a decomposed system: this rank's contacts.
+  double peakOverlapRatio(bool reset);
   const Stats& stats() const;
   const Settings& settings() const;
   /// Bytes reserved by the system's containers (capacity, not size): the per-particle arrays,
