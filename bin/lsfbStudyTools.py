@@ -23,7 +23,8 @@ def pack_input(template, count, H, threads, D=None):
 def shell(cmd, cwd, log=None, who="study"):
     """Run cmd in bash in cwd with the project's environment (etc/bashrc); its output goes to
     the file log in cwd (appended) or nowhere. A failure stops the study naming the command.
-    The command runs in its own process group: a study that stops (SIGTERM made SystemExit,
+    The command runs in its own process group (same session, so the same scheduler group and
+    nice): a study that stops (SIGTERM made SystemExit,
     Ctrl-C) ends it and what it started (the solver) too, instead of leaving them running."""
     import os
     import signal
@@ -32,7 +33,7 @@ def shell(cmd, cwd, log=None, who="study"):
     env = f". {top}/etc/bashrc > /dev/null 2>&1 && "
     with open(os.path.join(cwd, log), "a") if log else open(os.devnull, "w") as out:
         p = subprocess.Popen(["bash", "-c", env + cmd], cwd=cwd, stdout=out,
-                             stderr=subprocess.STDOUT, start_new_session=True)
+                             stderr=subprocess.STDOUT, process_group=0)
         try:
             rc = p.wait()
         except BaseException:
