@@ -91,6 +91,8 @@ PackSpec readPackSpec(const std::string& path) {
   keys["threads"] = [&](std::istream& is) { is >> s.threads; };
   keys["output"] = [&](std::istream& is) { is >> s.output; };
   keys["vtp"] = [&](std::istream& is) { is >> s.vtp; };
+  keys["expandFrom"] = [&](std::istream& is) { is >> s.expandFrom; };
+  keys["expandSolidFraction"] = num(s.expandSolidFraction);
   std::set<std::string> seen;
   std::map<std::string, int> firstLine;
   std::string line;
@@ -176,6 +178,13 @@ PackSpec readPackSpec(const std::string& path) {
                 std::string(s.count == 0 ? "neither" : "both"));
   if (s.mass < 0) throw Error(path + ": mass must be > 0, got " + std::to_string(s.mass) + " kg");
   if (s.output.empty()) throw Error(path + ": output (restart file to write) must be given");
+  if (s.expandFrom.empty() != (s.expandSolidFraction == 0))
+    throw Error(path + ": expandFrom and expandSolidFraction go together (" +
+                (s.expandFrom.empty() ? "expandSolidFraction without expandFrom"
+                                      : "expandFrom without expandSolidFraction") + ")");
+  if (!s.expandFrom.empty() && !(s.expandSolidFraction > 0 && s.expandSolidFraction < 1))
+    throw Error(path + ": expandSolidFraction must be in (0, 1), got " +
+                std::to_string(s.expandSolidFraction));
   const double dMax = s.diameters.largest();
   if (!(s.cylinderDiameter > dMax))
     throw Error(path + ": cylinderDiameter must exceed the largest particle diameter");
@@ -204,8 +213,58 @@ int setUpCylinder(System& sys, const PackSpec& spec) {
 }
 
 System packBed(const PackSpec& spec, std::ostream* log) {
+  if (!spec.expandFrom.empty()) return expandBed(spec, log);
   System sys = insertBed(spec);
   settleBed(sys, spec, log);
+  return sys;
+}
+
+System expandBed(const PackSpec& spec, std::ostream* log) {
+  const System packed = System::readRestart(spec.expandFrom);
+  const std::size_t n = packed.size();
+  if (n == 0) throw Error("expandFrom " + spec.expandFrom + ": no particles");
+  const auto& X = packed.positions();
+  const auto& Rr = packed.radii();
+  const double R = 0.5 * spec.cylinderDiameter, z0 = spec.floorZ;
+  // b: the lowest particle bottom (a bed resting on the floor overlaps it a little)
+  double volume = 0, r0 = Rr[0], top = z0, b = X[0][2] - Rr[0];
+  std::size_t iTop = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    volume += 4.0 / 3.0 * kPi * std::pow(Rr[i], 3);
+    r0 = std::min(r0, Rr[i]);
+    b = std::min(b, X[i][2] - Rr[i]);
+    if (X[i][2] + Rr[i] > top) {
+      top = X[i][2] + Rr[i];
+      iTop = i;
+    }
+  }
+  // z' = floorZ + r0 + (z - b - r0) s: the lowest particle touches the floor, the top
+  // particle's top is at floorZ + H, H the height of the mean solid fraction asked for
+  const double H = volume / (spec.expandSolidFraction * kPi * R * R);
+  const double from = X[iTop][2] - b - r0, to = H - Rr[iTop] - r0;
+  const double packedFraction = volume / (kPi * R * R * (top - b));
+  if (!(from > 0) || !(to >= from))
+    throw Error("expandSolidFraction " + std::to_string(spec.expandSolidFraction) + ": the packed bed of " +
+                spec.expandFrom + " (solid fraction " + std::to_string(packedFraction) +
+                " to its top) is not denser than that");
+  if (z0 + H > spec.cylinderHeight)
+    throw Error("expandSolidFraction " + std::to_string(spec.expandSolidFraction) + ": the bed would reach " +
+                std::to_string(z0 + H) + " m, above cylinderHeight " + std::to_string(spec.cylinderHeight) + " m");
+  const double s = to / from;
+  Settings st;
+  st.timeStep = spec.runTimeStep > 0 ? spec.runTimeStep : spec.timeStep;
+  st.threads = spec.threads;
+  System sys(st);
+  const int mp = setUpCylinder(sys, spec);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 x(X[i][0], X[i][1], z0 + r0 + (X[i][2] - b - r0) * s);
+    sys.addParticle(x, Vec3::Zero(), Rr[i], mp);
+  }
+  if (log)
+    *log << "expanded " << n << " particles of " << spec.expandFrom << " (solid fraction "
+         << packedFraction << " to its top) by " << s << " along the axis: solid fraction "
+         << spec.expandSolidFraction << " from the floor to " << z0 + H << " m, at rest"
+         << std::endl;
   return sys;
 }
 

@@ -207,3 +207,59 @@ TEST(PackInput, PolydisperseBedByMass) {
                       "density 1000\ncount 10\noutput x\n";
   expectError([&] { dem::readPackSpec(p); }, {"bad value for 'diameterValues'"});
 }
+
+// An expanded start: a packed bed stretched along the axis to a mean solid fraction. Checked
+// against what such a bed must be: the same particles (radii, x, y), at rest, the asked solid
+// fraction from the floor to the top (the particles' volume over the cylinder's), none below
+// the floor, and no two particles closer than in the packed bed (no contact is made).
+TEST(PackInput, ExpandedBedStretchesThePackedOne) {
+  const std::string dir = ::testing::TempDir();
+  std::ofstream(dir + "dense.pack") << "cylinderDiameter 0.03\ncylinderHeight 0.3\nfloorZ 0.01\n"
+                                       "particleDiameter 0.00309\ndensity 3586\ncount 300\n"
+                                       "timeStep 2e-5\nfallTime 0.15\nsettleTime 0.05\n"
+                                       "relaxTime 0.01\nthreads 1\noutput "
+                                    << dir << "dense.restart\n";
+  const dem::PackSpec dense = dem::readPackSpec(dir + "dense.pack");
+  const dem::System packed = dem::packBed(dense);
+  packed.writeRestart(dense.output);
+  std::ofstream(dir + "loose.pack") << "cylinderDiameter 0.03\ncylinderHeight 0.3\nfloorZ 0.01\n"
+                                       "particleDiameter 0.00309\ndensity 3586\ncount 300\n"
+                                       "threads 1\noutput x\nexpandFrom "
+                                    << dense.output << "\nexpandSolidFraction 0.3\n";
+  const dem::PackSpec spec = dem::readPackSpec(dir + "loose.pack");
+  const dem::System s = dem::packBed(spec);  // packBed hands an expandFrom spec to expandBed
+  ASSERT_EQ(s.size(), packed.size());
+  const double R = 0.015, z0 = 0.01, pi = 3.14159265358979323846;
+  double volume = 0, top = 0, lowest = 1;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    EXPECT_EQ(s.radii()[i], packed.radii()[i]);
+    EXPECT_EQ(s.positions()[i][0], packed.positions()[i][0]);
+    EXPECT_EQ(s.positions()[i][1], packed.positions()[i][1]);
+    EXPECT_EQ(s.velocities()[i].norm(), 0.0);
+    volume += 4.0 / 3.0 * pi * std::pow(s.radii()[i], 3);
+    top = std::max(top, s.positions()[i][2] + s.radii()[i]);
+    lowest = std::min(lowest, s.positions()[i][2] - s.radii()[i]);
+  }
+  EXPECT_NEAR(volume / (pi * R * R * (top - z0)), 0.3, 1e-9);
+  EXPECT_GE(lowest, z0 - 1e-12);
+  double shrink = 0;  // the largest decrease of a pair distance
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::size_t j = i + 1; j < s.size(); ++j)
+      shrink = std::max(shrink, (packed.positions()[i] - packed.positions()[j]).norm() -
+                                    (s.positions()[i] - s.positions()[j]).norm());
+  EXPECT_LE(shrink, 1e-15);
+  // a bed asked to be denser than the packed one, or taller than the column, is an error
+  std::ofstream(dir + "bad.pack") << "cylinderDiameter 0.03\ncylinderHeight 0.3\nfloorZ 0.01\n"
+                                     "particleDiameter 0.00309\ndensity 3586\ncount 300\n"
+                                     "output x\nexpandFrom "
+                                  << dense.output << "\nexpandSolidFraction 0.9\n";
+  expectError([&] { dem::packBed(dem::readPackSpec(dir + "bad.pack")); }, {"not denser than that"});
+  std::ofstream(dir + "bad.pack") << "cylinderDiameter 0.03\ncylinderHeight 0.05\nfloorZ 0.01\n"
+                                     "particleDiameter 0.00309\ndensity 3586\ncount 300\n"
+                                     "output x\nexpandFrom "
+                                  << dense.output << "\nexpandSolidFraction 0.05\n";
+  expectError([&] { dem::packBed(dem::readPackSpec(dir + "bad.pack")); }, {"above cylinderHeight"});
+  std::ofstream(dir + "bad.pack") << "particleDiameter 0.003\ndensity 1000\ncount 10\noutput x\n"
+                                     "expandSolidFraction 0.3\n";
+  expectError([&] { dem::readPackSpec(dir + "bad.pack"); }, {"expandFrom and expandSolidFraction"});
+}

@@ -40,6 +40,11 @@ struct PackSpec {
   int threads = 0;
   std::string output;  ///< restart file written (required)
   std::string vtp;     ///< optional .vtp of the packed bed
+  /// An expanded bed instead of a packed one: the packed bed of this restart (written by
+  /// demPackBed from the same entries) stretched upwards from the floor to a mean solid
+  /// fraction of expandSolidFraction, its particles at rest (expandBed)
+  std::string expandFrom;
+  double expandSolidFraction = 0;
 };
 
 /// Parse a demPackBed input file; throws Error naming the file, line and key on bad input.
@@ -53,8 +58,16 @@ int setUpCylinder(System& sys, const PackSpec& spec);
 System insertBed(const PackSpec& spec);
 /// Fall, settle with damping, relax (spec's times); optionally log progress to log.
 void settleBed(System& sys, const PackSpec& spec, std::ostream* log = nullptr);
-/// insertBed + settleBed.
+/// insertBed + settleBed; or, where spec.expandFrom is given, expandBed.
 System packBed(const PackSpec& spec, std::ostream* log = nullptr);
+/// The packed bed of spec.expandFrom stretched along the axis from its lowest particle bottom b,
+/// z - b - r0 scaled by s >= 1 and put on the floor (r0 the smallest radius: every particle is
+/// on or above the floor, and no distance between two particles shrinks, so no contact is
+/// made), s such that the bed's mean
+/// solid fraction from the floor to its top is spec.expandSolidFraction; every particle at
+/// rest. A start for a fluidized bed that is already at its expected porosity. Throws Error
+/// where the packed bed is not denser than that or the stretched bed would not fit.
+System expandBed(const PackSpec& spec, std::ostream* log = nullptr);
 
 /// Measures of a bed in a vertical cylinder.
 struct BedMeasures {
