@@ -147,11 +147,13 @@ def steady_row(case):
 
 def campaign_point(bed, Q):
     """The validation campaign's converged point of `bed` at flow rate Q [L/min] with Rong drag
-    and lift at the fast preset that started from the packed bed, as the STEADY_FIELDS of a
-    results row plus `source`; None if the campaign has none.  Such a point is the reference
-    run of the studies that vary one thing on the paper's bed (mesh, size distribution): the
-    same tutorial, packed bed (tutorial_packed_bed), mesh (lsfbColumnMesh as shipped) and
-    monitor (5 batch means, 2 s at least), so it is not run twice."""
+    and lift at the fast preset that started from the packed bed or from it stretched to
+    R-Z's porosity ('expanded ...'; the start does not change the answer: 75 L/min, within
+    0.0001, validation/costOfAccuracy/results/README.md), as the STEADY_FIELDS of a results
+    row plus `source`; None if the campaign has none.  Such a point is the reference run of
+    the studies that vary one thing on the paper's bed (mesh, size distribution): the same
+    tutorial, packed bed (tutorial_packed_bed), mesh (lsfbColumnMesh as shipped) and monitor
+    (5 batch means, 2 s at least), so it is not run twice."""
     import csv
     import os
     top = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -159,8 +161,9 @@ def campaign_point(bed, Q):
     if not os.path.isfile(path):
         return None
     for c in csv.DictReader(open(path)):
-        if (c["bed"], c["drag"], c["preset"], c["start"], c["status"]) == \
-                (bed, "Rong", "fast", "packed", "converged") and float(c["flowRate_Lpm"]) == Q:
+        if (c["bed"], c["drag"], c["preset"], c["status"]) == (bed, "Rong", "fast", "converged") \
+                and (c["start"] == "packed" or c["start"].startswith("expanded")) \
+                and float(c["flowRate_Lpm"]) == Q:
             r = {k: c[k] for k in STEADY_FIELDS if k in c}
             r.update(t_onset=c["t_steady"], source=f"validation/{bed}Bed campaign")
             return r
