@@ -11,6 +11,9 @@
 //   - checked as the series grows (as the monitor does, every 50 samples),
 //     the onset of a steady series stays in place: it is not lost to a run
 //     of close batch means at the end;
+//   - after a long linear settling (20 s) the onset is found within 1.4 T_r
+//     (the first pass alone needs 2 T_r) and never accepted well before
+//     the settling ends;
 //   - where the batches are too short for batch means (2 tau), the
 //     correlation-time estimate takes over and its 95 % interval covers mu
 //     in ~95 % of the seeds it accepts;
@@ -176,6 +179,61 @@ int main()
         }
         const double f = double(lost)/checks;
         check(f < 0.02, "onset lost at a check as the series grows (fraction)", f, 0, 0.02);
+    }
+
+    // 5b. A long settling, as the alginate bed from its expanded start: the
+    //     height falls linearly by 7.5 cm over T_r = 20 s (3.75 mm/s), then
+    //     AR(1) noise (sd 1 mm, phi 0.98), dt 2e-3 s, checked every 50
+    //     samples from 10 s to 30 s as the monitor does (onset by MSER, a
+    //     window of at least minAverage, the campaign's 2 s, and no trend
+    //     in it: 5 batches, tolerance 5.5 mm, 0.003 of eq. 36 in this bed).
+    //     An onset so accepted must never lie before T_r - 1.5 s (where the
+    //     ramp is one tolerance above its end: such an onset biases the mean
+    //     by a fraction of it); it must be found by 1.4 T_r = 28 s in every
+    //     seed, where the first pass alone (which needs a series of ~2 T_r)
+    //     finds one in few seeds.
+    {
+        std::mt19937_64 rng(21);
+        const int seeds = 50;
+        const double dt = 2e-3, Tr = 20.0, tol = 5.5e-3;
+        int foundBy28 = 0, firstPass = 0;
+        double latestFound = 0, earliestOnset = 1e9;
+        for (int k = 0; k < seeds; ++k)
+        {
+            const auto noise = ar1(rng, 15000, 0.0, 0.98, 1e-3);
+            std::vector<double> t(noise.size()), H(noise.size());
+            for (std::size_t i = 0; i < noise.size(); ++i)
+            {
+                t[i] = dt*(i + 1);
+                H[i] = (t[i] < Tr ? 0.545 - 3.75e-3*t[i] : 0.47) + noise[i];
+            }
+            double found = -1;
+            bool byFirst = false;
+            for (std::size_t n = 5000; n <= t.size(); n += 50)
+            {
+                const std::vector<double> tn(t.begin(), t.begin() + n);
+                const std::vector<double> Hn(H.begin(), H.begin() + n);
+                if (!byFirst && tn[n - 1] <= 1.4*Tr && ss::mserTruncation(Hn, 50, 0) < n)
+                {
+                    byFirst = true;
+                    ++firstPass;
+                }
+                const std::size_t i0 = ss::mserTruncation(Hn, 50);
+                if (i0 >= n || tn[n - 1] - tn[i0] < 2.0) continue;
+                if (!ss::trendless(tn, Hn, i0, 5, ss::t975(3), tol)) continue;
+                earliestOnset = std::min(earliestOnset, tn[i0]);
+                if (found < 0) found = tn[n - 1];
+            }
+            if (found > 0 && found <= 1.4*Tr) ++foundBy28;
+            latestFound = std::max(latestFound, found < 0 ? 1e9 : found);
+        }
+        check(earliestOnset >= Tr - 1.5, "long settling: earliest accepted onset [s]", earliestOnset,
+              Tr - 1.5, 1e9);
+        check(foundBy28 == seeds, "long settling: seeds with an onset by 1.4 T_r", foundBy28,
+              seeds, seeds);
+        check(latestFound <= 1.4*Tr, "  ... the latest first finding [s]", latestFound, 0, 1.4*Tr);
+        check(firstPass <= seeds/5, "  ... seeds where the first pass alone finds one by then",
+              firstPass, 0, seeds/5);
     }
 
     // 6. Batches of 2 tau (5 batches in a window of 10 tau): batch means are

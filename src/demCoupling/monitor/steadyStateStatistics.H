@@ -50,8 +50,15 @@ Description
           sum_{k >= d} (y_k - ybar_d)^2 / (K - d)^2
       over the K batch means y_k, i.e. the standard error of the mean of
       what is kept, sought over d <= K/2.  A minimum at K/2 means the
-      transient may not be over (the rule's own restriction): no onset yet.  For a ramp that
-      ends at T_r it finds T_r.
+      transient may not be over (the rule's own restriction): the first
+      half is then transient, and the rule is applied once more, to the
+      second half (at least 10 batches).  For a ramp that ends at T_r it
+      finds T_r; the first pass alone needs a series of 2 T_r, the second
+      finds it once the series is ~4/3 T_r long (a bed that settles for
+      20 s: at ~27 s instead of 40 s).  A further pass, on the last
+      quarter, was tried and rejected: on synthetic settling it accepted
+      onsets in the middle of the ramp (a short window whose drift the
+      noise hid below the tolerance).
 
 SourceFiles
     (header only)
@@ -337,23 +344,26 @@ inline bool trendless
 }
 
 
-//- MSER-m truncation: the first sample index of the steady part of x, or
-//  x.size() when the minimum lies beyond half of the batches
-inline std::size_t mserTruncation
+//- MSER-m truncation on x[from, n): the index of the steady part's first
+//  sample, or n when the minimum lies at or beyond half of the batches
+//  (or there are fewer than 10 batches)
+inline std::size_t mserFrom
 (
     const std::vector<double>& x,
+    const std::size_t from,
     const std::size_t m
 )
 {
-    const std::size_t K = m > 0 ? x.size()/m : 0;
+    const std::size_t n = x.size();
+    const std::size_t K = (m > 0 && n > from) ? (n - from)/m : 0;
     if (K < 10)
     {
-        return x.size();
+        return n;
     }
     std::vector<double> y(K, 0.0);
     for (std::size_t k = 0; k < K; ++k)
     {
-        for (std::size_t i = 0; i < m; ++i) y[k] += x[k*m + i];
+        for (std::size_t i = 0; i < m; ++i) y[k] += x[from + k*m + i];
         y[k] /= m;
     }
     // suffix sums of y and y^2
@@ -372,16 +382,49 @@ inline std::size_t mserTruncation
     double bestVal = HUGE_VAL;
     for (std::size_t d = 0; d <= K/2 && d + 5 <= K; ++d)
     {
-        const double n = double(K - d);
-        const double ss = s2[d] - s1[d]*s1[d]/n;      // sum of squares
-        const double v = std::max(ss, 0.0)/(n*n);
+        const double nk = double(K - d);
+        const double ss = s2[d] - s1[d]*s1[d]/nk;      // sum of squares
+        const double v = std::max(ss, 0.0)/(nk*nk);
         if (v < bestVal)
         {
             bestVal = v;
             best = d;
         }
     }
-    return best < K/2 ? best*m : x.size();
+    return best < K/2 ? from + best*m : n;
+}
+
+
+//- MSER-m truncation: the first sample index of the steady part of x, or
+//  x.size() when none is found.  The rule on the whole series first; where
+//  its minimum lies at the half's boundary the first half is transient, and
+//  the rule is applied to the second half (halvings = 1): a long transient
+//  is found ending once the steady part is half as long as it, not only
+//  once it is as long.  Each pass keeps the rule's own guard (the minimum
+//  within its first half).
+inline std::size_t mserTruncation
+(
+    const std::vector<double>& x,
+    const std::size_t m,
+    const int halvings = 1
+)
+{
+    std::size_t from = 0;
+    for (int h = 0; h <= halvings; ++h)
+    {
+        const std::size_t i0 = mserFrom(x, from, m);
+        if (i0 < x.size())
+        {
+            return i0;
+        }
+        const std::size_t K = m > 0 ? (x.size() - from)/m : 0;
+        if (K < 20)
+        {
+            break;
+        }
+        from += (K/2)*m;
+    }
+    return x.size();
 }
 
 
