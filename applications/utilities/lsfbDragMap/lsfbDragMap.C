@@ -137,6 +137,20 @@ List<scalar> readValues(const argList& args, const word& opt, const label n)
 }
 
 
+//- The drag laws of -laws (default: def), separated by blanks
+wordList readLaws(const argList& args, const string& def)
+{
+    std::istringstream is(args.opt<string>("laws", def));
+    wordList laws;
+    std::string w;
+    while (is >> w)
+    {
+        laws.append(word(w));
+    }
+    return laws;
+}
+
+
 //- The porosity at which the law carries a homogeneous bed's buoyant weight:
 //  beta(eps, Re) U/eps = eps V_p (rho_p - rho_f) g.  1 where it exceeds it
 //  even at eps = 1, 0 where it falls short even at eps = 0.36
@@ -231,18 +245,10 @@ int main(int argc, char *argv[])
                 << "-rhoF, -mu must be > 0 and the particles denser than"
                 << " the fluid" << exit(FatalError);
         }
-        wordList laws;
-        {
-            std::istringstream is
-            (
-                args.opt<string>("laws", "Rong DiFelice Beetstra Gidaspow:paper")
-            );
-            std::string w;
-            while (is >> w)
-            {
-                laws.append(word(w));
-            }
-        }
+        const wordList laws
+        (
+            readLaws(args, "Rong DiFelice Beetstra Gidaspow:paper")
+        );
         PtrList<lsfb::dragModel> models(laws.size());
         forAll(laws, k)
         {
@@ -308,18 +314,7 @@ int main(int argc, char *argv[])
         }
     }
 
-    wordList laws;
-    {
-        std::istringstream is
-        (
-            args.opt<string>("laws", "DiFelice Beetstra Gidaspow:paper")
-        );
-        std::string w;
-        while (is >> w)
-        {
-            laws.append(word(w));
-        }
-    }
+    const wordList laws(readLaws(args, "DiFelice Beetstra Gidaspow:paper"));
 
     autoPtr<lsfb::dragModel> rong(makeDrag("Rong"));
     PtrList<lsfb::dragModel> models(laws.size());
