@@ -345,6 +345,18 @@ void System::setGravity(const Vec3& g) {
       impl_->f[i] += impl_->m[i] * (g - impl_->settings.gravity);
   impl_->settings.gravity = g;
 }
+void System::setRayleighFraction(double fraction) {
+  if (!(fraction > 0))
+    throw Error("Settings::rayleighFraction must be > 0, got " + fmt(fraction));
+  const double before = impl_->settings.rayleighFraction;
+  impl_->settings.rayleighFraction = fraction;
+  try {
+    impl_->checkTimeStep(impl_->settings.timeStep);
+  } catch (const Error&) {
+    impl_->settings.rayleighFraction = before;
+    throw;
+  }
+}
 double System::rayleighTime() const { return impl_->rayleighTime(); }
 double System::maxSafeTimeStep() const { return impl_->maxSafeTimeStep(); }
 const Stats& System::stats() const { return impl_->stats; }

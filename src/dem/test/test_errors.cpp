@@ -74,6 +74,24 @@ TEST(Errors, TimeStepTooLarge) {
   expectError([&] { s.advance(1.5e-5); }, {"integer multiple"});
 }
 
+TEST(Errors, RayleighFractionLiftsTheGuard) {
+  // a time-step scan goes past the guard on purpose: setRayleighFraction lifts it, and a
+  // fraction below the current dt's is refused and leaves the guard as it was
+  dem::System s(quiet());
+  const int m = s.addMaterial(alumina());
+  s.addParticle(Vec3::Zero(), Vec3::Zero(), 0.5 * 3.09e-3, m);
+  expectError([&] { s.setTimeStep(2e-4); }, {"too large"});
+  s.setRayleighFraction(10);
+  EXPECT_NO_THROW(s.setTimeStep(2e-4));  // 1.25 t_R
+  EXPECT_NO_THROW(s.advance(2e-3));
+  expectError([&] { s.setRayleighFraction(0.35); }, {"too large", "Rayleigh"});
+  EXPECT_DOUBLE_EQ(s.settings().rayleighFraction, 10);
+  expectError([&] { s.setRayleighFraction(0); }, {"rayleighFraction must be > 0"});
+  s.setTimeStep(1e-5);
+  s.setRayleighFraction(0.35);
+  EXPECT_DOUBLE_EQ(s.maxSafeTimeStep(), 0.35 * s.rayleighTime());
+}
+
 TEST(Errors, ParticleOutsideWalls) {
   dem::System s(quiet());
   const int m = s.addMaterial(alumina());

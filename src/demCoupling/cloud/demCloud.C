@@ -177,6 +177,64 @@ Foam::lsfb::demCloud::demCloud(const fvMesh& mesh, const vector& g)
         {
             system_->setThreads(int(threads));
         }
+
+        // So do the time step's guard and the Verlet skin (they change no
+        // state).  The others are the file's: the contact laws of a restart
+        // or packed bed cannot change, so an entry that differs is an error,
+        // not a setting silently ignored
+        if (sdPtr)
+        {
+            const dictionary& sd = *sdPtr;
+            const dem::Settings& now = system_->settings();
+            try
+            {
+                scalar x = 0;
+                if (sd.readIfPresent("rayleighFraction", x))
+                {
+                    system_->setRayleighFraction(x);
+                }
+                if (sd.readIfPresent("skinFraction", x) && x != now.skinFraction)
+                {
+                    system_->setNeighbourSkins(x, now.innerSkinFraction);
+                }
+            }
+            catch (const dem::Error& err)
+            {
+                FatalIOErrorInFunction(sd)
+                    << "settings: " << err.what() << exit(FatalIOError);
+            }
+            label reorder = 0;
+            word w;
+            auto fixed = [&](const word& key, const std::string& given,
+                             const std::string& file)
+            {
+                if (given != file)
+                {
+                    FatalIOErrorInFunction(sd)
+                        << "settings/" << key << " " << given.c_str()
+                        << ": the DEM state read (a restart or packed-bed"
+                        << " file) holds " << file.c_str() << ", and it"
+                        << " cannot change here; remove the entry (or"
+                        << " rebuild the bed)" << exit(FatalIOError);
+                }
+            };
+            if (sd.readIfPresent("reorderEvery", reorder))
+            {
+                fixed
+                (
+                    "reorderEvery", std::to_string(reorder),
+                    std::to_string(now.reorderEvery)
+                );
+            }
+            if (sd.readIfPresent("contactModel", w))
+            {
+                fixed("contactModel", w, now.contactModel);
+            }
+            if (sd.readIfPresent("rollingModel", w))
+            {
+                fixed("rollingModel", w, now.rollingModel);
+            }
+        }
     }
 
     setBedBase();

@@ -266,6 +266,9 @@ class System {
   double rayleighTime() const;
   /// Largest dt accepted: Settings::rayleighFraction * rayleighTime().
   double maxSafeTimeStep() const;
+  /// Change the guard of the time step (Settings::rayleighFraction; e.g. a time-step scan that
+  /// goes past it on purpose). The current dt is checked against the new limit.
+  void setRayleighFraction(double fraction);
   /// OpenMP threads used.
   int threads() const;
   /// Use n threads from now on (results are deterministic for a given n).
