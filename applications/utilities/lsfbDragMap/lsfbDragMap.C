@@ -137,6 +137,30 @@ List<scalar> readValues(const argList& args, const word& opt, const label n)
 }
 
 
+//- The drag models of the laws, in order
+PtrList<lsfb::dragModel> makeDrags(const wordList& laws)
+{
+    PtrList<lsfb::dragModel> models(laws.size());
+    forAll(laws, k)
+    {
+        models.set(k, makeDrag(laws[k]).ptr());
+    }
+    return models;
+}
+
+
+//- The CSV header: the leading columns, then one column per law
+void writeHeader(std::ostream& os, const char* first, const wordList& laws)
+{
+    os  << first;
+    for (const word& l : laws)
+    {
+        os  << ',' << l;
+    }
+    os  << '\n';
+}
+
+
 //- The drag laws of -laws (default: def), separated by blanks
 wordList readLaws(const argList& args, const string& def)
 {
@@ -249,19 +273,10 @@ int main(int argc, char *argv[])
         (
             readLaws(args, "Rong DiFelice Beetstra Gidaspow:paper")
         );
-        PtrList<lsfb::dragModel> models(laws.size());
-        forAll(laws, k)
-        {
-            models.set(k, makeDrag(laws[k]).ptr());
-        }
+        const PtrList<lsfb::dragModel> models(makeDrags(laws));
         std::ostringstream os;
         os.precision(8);
-        os  << "U,Re_p";
-        for (const word& l : laws)
-        {
-            os  << ',' << l;
-        }
-        os  << '\n';
+        writeHeader(os, "U,Re_p", laws);
         for (const scalar U : Us)
         {
             os  << U << ',' << rhoF*U*particle[0]/mu;
@@ -317,11 +332,7 @@ int main(int argc, char *argv[])
     const wordList laws(readLaws(args, "DiFelice Beetstra Gidaspow:paper"));
 
     autoPtr<lsfb::dragModel> rong(makeDrag("Rong"));
-    PtrList<lsfb::dragModel> models(laws.size());
-    forAll(laws, k)
-    {
-        models.set(k, makeDrag(laws[k]).ptr());
-    }
+    const PtrList<lsfb::dragModel> models(makeDrags(laws));
 
     autoPtr<OFstream> file;
     if (args.found("output"))
@@ -330,12 +341,7 @@ int main(int argc, char *argv[])
     }
     std::ostringstream os;
     os.precision(10);
-    os  << "eps,ReOverEps,Re_p";
-    for (const word& l : laws)
-    {
-        os  << ',' << l;
-    }
-    os  << '\n';
+    writeHeader(os, "eps,ReOverEps,Re_p", laws);
 
     // A reference sphere: the ratios do not depend on d, rho_f or mu
     const scalar d = 3e-3, rho = 1000, mu = 1e-3;
