@@ -58,10 +58,14 @@ Foam::lsfb::demCloud::demCloud(const fvMesh& mesh, const vector& g)
     bedBase_(mesh.bounds().min().z()),
     bedBaseSource_(),
     nSnapped_(0),
+    vtkWrite_(true),
+    vtkInterval_(0),
+    lastVtk_(-GREAT),
     dMax_(0),
     dMean_(0)
 {
     checkInput(dict_, mesh);
+    readVtk();
 
     if (!dict_.readIfPresent("timeStep", timeStep_) || timeStep_ <= 0)
     {

@@ -34,6 +34,9 @@ Description
                                    origId: readable by foamToVTK, paraFoam
       <time>/dem/system.restart    exact binary DEM restart
       VTK/demCloud_<time>.vtp      VTK PolyData, listed in VTK/demCloud.pvd
+                                   (demProperties vtk: off, or at most one
+                                   file per vtk/interval simulated seconds;
+                                   the run's last time always has one)
 
     The annotated dictionary is etc/caseDicts/demProperties.
 
@@ -105,6 +108,15 @@ class demCloud
         //  DEM steps and the ranks)
         scalar peakOverlap_ = 0;
 
+        //- Write the VTK series (demProperties vtk/write)
+        bool vtkWrite_;
+
+        //- Least simulated time between two VTK files [s] (vtk/interval)
+        scalar vtkInterval_;
+
+        //- Time of the latest VTK file, on disk or written (-GREAT: none)
+        mutable scalar lastVtk_;
+
         //- Largest particle diameter [m]
         scalar dMax_;
 
@@ -159,8 +171,15 @@ class demCloud
         //- Path of the DEM restart file of a time
         fileName restartPath(const word& timeName) const;
 
-        //- Rewrite VTK/demCloud.pvd from the .vtp files on disk
-        void writePvd() const;
+        //- Rewrite VTK/demCloud.pvd from the .vtp files on disk up to now;
+        //  returns the latest of their times (-GREAT: none)
+        scalar writePvd() const;
+
+        //- Read demProperties' vtk sub-dictionary (write, interval)
+        void readVtk();
+
+        //- Does this write time get a VTK file?
+        bool vtkDue() const;
 
         //- Diameter statistics
         void updateDiameters();

@@ -26,7 +26,7 @@ Foam::fileName Foam::lsfb::demCloud::restartPath(const word& timeName) const
 }
 
 
-void Foam::lsfb::demCloud::writePvd() const
+Foam::scalar Foam::lsfb::demCloud::writePvd() const
 {
     const fileName dir(mesh_.time().globalPath()/"VTK");
     // The time value carries the round-off of its sum of steps (3000 steps
@@ -74,6 +74,61 @@ void Foam::lsfb::demCloud::writePvd() const
             << "\"/>\n";
     }
     os  << "</Collection>\n</VTKFile>\n";
+
+    return entries.empty() ? -GREAT : entries.last().first();
+}
+
+
+void Foam::lsfb::demCloud::readVtk()
+{
+    vtkWrite_ = true;
+    vtkInterval_ = 0;
+    const dictionary* vd = dict_.findDict("vtk");
+    if (vd)
+    {
+        vtkWrite_ = vd->getOrDefault<bool>("write", true);
+        vd->readIfPresent("interval", vtkInterval_);
+        if (vtkInterval_ < 0)
+        {
+            FatalIOErrorInFunction(*vd)
+                << "vtk/interval " << vtkInterval_ << " is negative: give the"
+                << " least simulated time between two VTK files [s]"
+                << " (0: every write time)" << exit(FatalIOError);
+        }
+    }
+
+    // A restart goes on with the series on disk: the interval counts from
+    // its latest file up to now, and the .pvd lists only files up to now
+    lastVtk_ = -GREAT;
+    if
+    (
+        vtkWrite_ && Pstream::master()
+     && isDir(mesh_.time().globalPath()/"VTK")
+    )
+    {
+        lastVtk_ = writePvd();
+    }
+    Pstream::scatter(lastVtk_);
+}
+
+
+bool Foam::lsfb::demCloud::vtkDue() const
+{
+    if (!vtkWrite_)
+    {
+        return false;
+    }
+    const Time& runTime = mesh_.time();
+    const scalar t = runTime.value();
+    const scalar dt = runTime.deltaTValue();
+    // The run's last time (endTime, the monitor's final write one step
+    // after convergence, stopAt writeNow) always gets one: the state a run
+    // ends in is the one looked at
+    if (t + 0.75*dt > runTime.endTime().value())
+    {
+        return true;
+    }
+    return t > lastVtk_ + vtkInterval_ - 0.5*dt;
 }
 
 
@@ -131,6 +186,11 @@ void Foam::lsfb::demCloud::write() const
     system_->writeRestart(rst);
 
     // 3. VTK + pvd (of the case: -parallel, the master writes every rank's)
+    if (!vtkDue())
+    {
+        return;
+    }
+    lastVtk_ = runTime.value();
     const fileName vtkDir(runTime.globalPath()/"VTK");
     const fileName vtp(vtkDir/("demCloud_" + tName + ".vtp"));
     if (Pstream::parRun())

@@ -169,10 +169,15 @@ void Foam::lsfb::demCloud::checkInput
     (
         dict,
         {
-            "timeStep", "frozen", "bedBase", "settings", "materials", "pairs",
-            "walls", "particles"
+            "timeStep", "frozen", "bedBase", "settings", "vtk", "materials",
+            "pairs", "walls", "particles"
         }
     );
+    const dictionary* vd = dict.findDict("vtk");
+    if (vd)
+    {
+        checkKeywords(*vd, {"write", "interval"});
+    }
     // each sub-dictionary of a list of named sub-dictionaries
     auto each = [](const dictionary* d, const wordList& valid)
     {
