@@ -47,6 +47,8 @@ void SystemImpl::syncInnerHistory() {
 }
 
 void SystemImpl::rebuildNeighbours() {
+  // a blown-up particle (non-finite displacement) forces a rebuild: say so before binning it
+  checkFinite("in a neighbour-list rebuild");
   syncInnerHistory();  // the histories of the contact loop go back to the Verlet list
   innerHistoryLive = false;
   int n = int(size());

@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "SystemImpl.hpp"
 
@@ -32,7 +33,11 @@ double SystemImpl::maxDisplacement2() const {
   double d = 0;
   const int n = int(size());
 #pragma omp parallel for schedule(static) num_threads(nThreads) reduction(max : d)
-  for (int i = 0; i < n; ++i) d = std::max(d, (x[i] - xRef[i]).squaredNorm());
+  // (a non-finite displacement counts as infinite: the max keeps it)
+  for (int i = 0; i < n; ++i) {
+    const double e = (x[i] - xRef[i]).squaredNorm();
+    d = std::max(d, std::isnan(e) ? std::numeric_limits<double>::infinity() : e);
+  }
   return d;
 }
 
@@ -168,9 +173,16 @@ void SystemImpl::stepOnce(bool firstOfAdvance, bool lastOfAdvance) {
   // the first term, from the last inner build); only when this bound reaches skin/2 is the
   // exact displacement computed, so the list is rebuilt exactly when some particle has moved
   // more than skin/2, as if it were checked every step
+  // A step moves no particle past skin/2 unnoticed, so one found more than a diameter beyond
+  // that has passed through its neighbours in one step: the integration blew up, and it is
+  // said so here, before the grid bins it (a non-finite bound takes this branch too)
   bool rebuild = false;
-  if (innerRefDisp + std::sqrt(dispIn2) >= 0.5 * skin * (1 - 1e-9))
-    rebuild = maxDisplacement2() > 0.25 * skin * skin;
+  if (!(innerRefDisp + std::sqrt(dispIn2) < 0.5 * skin * (1 - 1e-9))) {
+    const double d2 = maxDisplacement2();
+    rebuild = d2 > 0.25 * skin * skin;
+    const double reach = 0.5 * skin + 2 * maxRadius();
+    if (!(d2 <= reach * reach)) checkRunaway(reach);
+  }
   if (anyRank(rebuild)) rebuildNeighbours();
   if (!innerValid || dispIn2 > 0.25 * innerSkin * innerSkin) rebuildInner();
   timings.neighbour += since(t0);
@@ -209,6 +221,7 @@ void SystemImpl::advance(double dtOuter) {
     for (std::size_t i = 0; i < nOwned && !out; ++i) out = !decomp->owns(x[i]);
     if (anyRank(out)) rebuildNeighbours();
   }
+  checkFinite("in this advance");
   if (hasDrag) {
     const double inv = 1.0 / (double(nSteps) * dt);
     for (auto& d : dragForce) d *= inv;

@@ -148,6 +148,43 @@ void SystemImpl::checkTimeStep(double dt) const {
                 " s (Settings::rayleighFraction = " + fmt(settings.rayleighFraction) + ")");
 }
 
+void SystemImpl::blewUp(std::size_t i, const std::string& what) const {
+  const double tr = rayleighTime();
+  std::ostringstream o;
+  o << "the DEM blew up after " << stats.steps << " steps (t = " << fmt(stats.time)
+    << " s): particle id " << id[i] << " at (" << x[i].transpose() << "), velocity ("
+    << v[i].transpose() << "): " << what << ". dt_DEM = " << fmt(settings.timeStep) << " s is "
+    << fmt(settings.timeStep / tr) << " of the Rayleigh time t_R = " << fmt(tr)
+    << " s; the deepest overlap since it was last read was " << fmt(peakOverlap)
+    << " of the diameter. Use a smaller time step";
+  throw Error(o.str());
+}
+
+void SystemImpl::checkFinite(const char* where) const {
+  for (std::size_t i = 0; i < owned(); ++i)
+    if (!x[i].allFinite() || !v[i].allFinite())
+      blewUp(i, std::string("a position or velocity is not finite ") + where);
+}
+
+void SystemImpl::checkRunaway(double reach) const {
+  std::size_t worst = owned();
+  double d2 = reach * reach;
+  for (std::size_t i = 0; i < owned(); ++i) {
+    const double e = (x[i] - xRef[i]).squaredNorm();
+    if (!(e <= d2)) {  // (a non-finite one first)
+      worst = i;
+      if (!std::isfinite(e)) break;
+      d2 = e;
+    }
+  }
+  if (worst == owned()) return;
+  std::ostringstream o;
+  o << "it moved " << fmt(std::sqrt(d2))
+    << " m since the neighbour list was built, more than a diameter beyond its skin in one"
+       " step (it passes through its neighbours)";
+  blewUp(worst, o.str());
+}
+
 void SystemImpl::checkSetUp() const {
   for (std::size_t i = 0; i < owned(); ++i)
     if (!x[i].allFinite() || !v[i].allFinite())

@@ -267,6 +267,14 @@ class SystemImpl {
   double maxSafeTimeStep() const { return settings.rayleighFraction * rayleighTime(); }
   void checkTimeStep(double dt) const;
   void checkSetUp() const;
+  /// Throws an Error naming the first owned particle whose position or velocity is not finite
+  /// (the integration blew up), with dt over the Rayleigh time and the deepest overlap so far
+  void checkFinite(const char* where) const;
+  /// Throws that Error for the owned particle farthest from its list reference position if it
+  /// lies beyond reach (a particle that moved more than a diameter in one step)
+  void checkRunaway(double reach) const;
+  /// The Error of a blown-up integration, about particle slot i
+  [[noreturn]] void blewUp(std::size_t i, const std::string& what) const;
   void invalidate() {
     listValid = false;
     innerValid = false;

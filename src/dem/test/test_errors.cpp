@@ -92,6 +92,22 @@ TEST(Errors, RayleighFractionLiftsTheGuard) {
   EXPECT_DOUBLE_EQ(s.maxSafeTimeStep(), 0.35 * s.rayleighTime());
 }
 
+TEST(Errors, BlowUpIsAnErrorNotACrash) {
+  // 27 particles overlapping by 20 % of d, integrated at 20 t_R (the guard lifted): the
+  // contacts throw them apart by far more than a diameter in one step.  The DEM stops with an
+  // error naming a particle, dt/t_R and the overlap, not a floating-point trap in the binning.
+  dem::System s(quiet());
+  const int m = s.addMaterial(alumina());
+  const double d = 3.09e-3;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) s.addParticle(0.8 * d * Vec3(i, j, k), Vec3::Zero(), 0.5 * d, m);
+  s.setRayleighFraction(100);
+  s.setTimeStep(20 * s.rayleighTime());
+  expectError([&] { s.advance(100 * s.settings().timeStep); },
+              {"the DEM blew up", "particle id", "of the Rayleigh time", "overlap", "smaller time step"});
+}
+
 TEST(Errors, ParticleOutsideWalls) {
   dem::System s(quiet());
   const int m = s.addMaterial(alumina());
