@@ -36,7 +36,7 @@ Description
       VTK/demCloud_<time>.vtp      VTK PolyData, listed in VTK/demCloud.pvd
                                    (demProperties vtk: off, or at most one
                                    file per vtk/interval simulated seconds;
-                                   the run's last time always has one)
+                                   the run's final write always has one)
 
     The annotated dictionary is etc/caseDicts/demProperties.
 
