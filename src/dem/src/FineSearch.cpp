@@ -55,6 +55,7 @@ void SystemImpl::rebuildNeighbours() {
   // decomposed: the same reach on every rank (the ghosts are chosen with it)
   const double rmax = decomp ? decomp->max(maxRadius()) : maxRadius();
   skin = settings.skinFraction * 2 * rmax;
+  runawayReach = 0.5 * skin + 2 * rmax;
   const double cellSize = std::max(2 * rmax + skin, 1e-300);
 
   NeighbourScratch& sc = nbrScratch;

@@ -180,8 +180,7 @@ void SystemImpl::stepOnce(bool firstOfAdvance, bool lastOfAdvance) {
   if (!(innerRefDisp + std::sqrt(dispIn2) < 0.5 * skin * (1 - 1e-9))) {
     const double d2 = maxDisplacement2();
     rebuild = d2 > 0.25 * skin * skin;
-    const double reach = 0.5 * skin + 2 * maxRadius();
-    if (!(d2 <= reach * reach)) checkRunaway(reach);
+    if (!(d2 <= runawayReach * runawayReach)) checkRunaway(runawayReach);
   }
   if (anyRank(rebuild)) rebuildNeighbours();
   if (!innerValid || dispIn2 > 0.25 * innerSkin * innerSkin) rebuildInner();

@@ -24,6 +24,7 @@
 #include <type_traits>
 #include <unordered_map>
 #include <utility>
+#include <limits>
 #include <vector>
 
 #include "CellGrid.hpp"
@@ -248,6 +249,10 @@ class SystemImpl {
   /// largest overlap / (r_i + r_j) of the force evaluations since the last
   /// System::peakOverlapRatio(reset) (not state either)
   double peakOverlap = 0;
+  /// Farthest a particle may be from its list reference position before it counts as blown
+  /// up: skin/2 plus a diameter (set with the Verlet list, whose skin and largest radius it
+  /// takes)
+  double runawayReach = std::numeric_limits<double>::infinity();
 
   // ---- operations ----------------------------------------------------------------------------
   std::size_t size() const { return x.size(); }

@@ -81,8 +81,6 @@ Foam::scalar Foam::lsfb::demCloud::writePvd() const
 
 void Foam::lsfb::demCloud::readVtk()
 {
-    vtkWrite_ = true;
-    vtkInterval_ = 0;
     const dictionary* vd = dict_.findDict("vtk");
     if (vd)
     {
