@@ -202,10 +202,9 @@ System::~System() = default;
 System::System(System&&) noexcept = default;
 System& System::operator=(System&&) noexcept = default;
 
-int System::addMaterial(const Material& mt) {
-  if (mt.name.empty()) throw Error("addMaterial: a material needs a name");
-  for (const auto& o : impl_->materials)
-    if (o.name == mt.name) throw Error("addMaterial: material '" + mt.name + "' already exists");
+namespace {
+/// The checks of a material's values (addMaterial, setMaterialProperties).
+void checkMaterialValues(const Material& mt) {
   if (!(mt.youngsModulus > 0))
     throw Error("material '" + mt.name + "': Young's modulus must be > 0, got " +
                 fmt(mt.youngsModulus));
@@ -220,6 +219,14 @@ int System::addMaterial(const Material& mt) {
                 fmt(mt.restitution));
   if (!(mt.slidingFriction >= 0) || !(mt.rollingFriction >= 0))
     throw Error("material '" + mt.name + "': friction coefficients must be >= 0");
+}
+}  // namespace
+
+int System::addMaterial(const Material& mt) {
+  if (mt.name.empty()) throw Error("addMaterial: a material needs a name");
+  for (const auto& o : impl_->materials)
+    if (o.name == mt.name) throw Error("addMaterial: material '" + mt.name + "' already exists");
+  checkMaterialValues(mt);
   impl_->materials.push_back(mt);
   impl_->updatePairTable();
   return int(impl_->materials.size()) - 1;
@@ -247,6 +254,23 @@ int System::materialCount() const { return int(impl_->materials.size()); }
 const Material& System::material(int k) const {
   checkMaterial(*impl_, k, "material");
   return impl_->materials[k];
+}
+
+void System::setMaterialProperties(int k, const Material& mt) {
+  checkMaterial(*impl_, k, "setMaterialProperties");
+  const Material& now = impl_->materials[k];
+  if (mt.name != now.name)
+    throw Error("setMaterialProperties: material " + std::to_string(k) + " is '" + now.name +
+                "', not '" + mt.name + "' (a material's name cannot change)");
+  if (mt.density != now.density)
+    throw Error("material '" + now.name + "': the density cannot change (" + fmt(now.density) +
+                " -> " + fmt(mt.density) + " kg/m3): the particles' masses hold it; build the "
+                "bed again");
+  checkMaterialValues(mt);
+  impl_->materials[k] = mt;
+  // the pair constants (stiffness, damping, friction) follow; an explicit pair override keeps
+  // its restitution and friction
+  impl_->updatePairTable();
 }
 
 void System::setPairProperties(int a, int b, double restitution, double slidingFriction,

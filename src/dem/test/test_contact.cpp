@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "TestUtil.hpp"
 #include "dem/System.hpp"
@@ -21,8 +22,10 @@ struct ImpactResult {
   double duration;
 };
 
-/// Two alumina spheres (or a sphere and a plane) approach at relative normal speed v.
-ImpactResult normalImpact(double e, bool wall, double v, double dt) {
+/// Two alumina spheres (or a sphere and a plane) approach at relative normal speed v; `change`,
+/// if given, acts on the set-up (the system, the material's index) before the first step.
+ImpactResult normalImpact(double e, bool wall, double v, double dt,
+                          const std::function<void(dem::System&, int)>& change = nullptr) {
   dem::Settings st;
   st.timeStep = dt;
   st.gravity = Vec3::Zero();
@@ -37,6 +40,7 @@ ImpactResult normalImpact(double e, bool wall, double v, double dt) {
     s.addParticle(Vec3(0, 0, 0), Vec3(0, 0, 0.5 * v), r, m);
     s.addParticle(Vec3(0, 0, 2.4 * r), Vec3(0, 0, -0.5 * v), r, m);
   }
+  if (change) change(s, m);
   auto relV = [&]() {
     return wall ? -s.velocities()[0][2] : s.velocities()[0][2] - s.velocities()[1][2];
   };
@@ -89,6 +93,33 @@ TEST_P(NormalImpact, RestitutionAndHertzDuration) {
 INSTANTIATE_TEST_SUITE_P(Cases, NormalImpact,
                          ::testing::Combine(::testing::Values(0.9, 0.5, 1.0),
                                             ::testing::Values(false, true)));
+
+// A material changed in a set-up that exists (a bed read from a restart): the impact follows
+// the new Young's modulus and restitution, against Hertz's duration for the new Y (4x stiffer:
+// 4^(-2/5) = 0.574 of the old duration) and the new e.
+TEST(MaterialChange, ImpactFollowsTheNewElasticityAndRestitution) {
+  const double r = 0.5 * 3.09e-3, v = 0.5;
+  const double m = sphereMass(r, 3586.0);
+  for (const bool wall : {false, true}) {
+    const double mStar = wall ? m : 0.5 * m, rStar = wall ? r : 0.5 * r;
+    const double tcOld = hertzContactTime(mStar, rStar, yStar(1e7, 0.3), v);
+    const double tcNew = hertzContactTime(mStar, rStar, yStar(4e7, 0.3), v);
+    EXPECT_NEAR(tcNew / tcOld, std::pow(4.0, -0.4), 1e-12);
+    // the wall's material is the particles' here: the change reaches particle-wall pairs too
+    const ImpactResult res = normalImpact(0.9, wall, v, tcNew / 2000, [](dem::System& s, int k) {
+      dem::Material mt = s.material(k);
+      mt.youngsModulus = 4e7;
+      mt.restitution = 0.5;
+      s.setMaterialProperties(k, mt);
+    });
+    const double expectT = tcNew * dampedDurationRatio(0.5);
+    std::printf("Y 1e7 -> 4e7, e 0.9 -> 0.5 %s: e = %.6f, contact %.6e s, Hertz %.6e s\n",
+                wall ? "particle-wall" : "particle-particle", res.restitution, res.duration,
+                expectT);
+    EXPECT_NEAR(res.restitution / 0.5, 1.0, 0.01);
+    EXPECT_NEAR(res.duration / expectT, 1.0, 0.02);
+  }
+}
 
 TEST(NormalImpact, SpeedIndependentRestitution) {
   // Table 1 damping (gamma ~ dn^(1/4)) gives the same e at any impact speed.

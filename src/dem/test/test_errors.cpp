@@ -140,6 +140,29 @@ TEST(Errors, BadMaterialAndPackInput) {
   expectError([&] { dem::readPackSpec(p); }, {"'density' is given twice", "line 2", ":4:"});
 }
 
+TEST(Errors, MaterialChangeRefusesWhatItCannotChange) {
+  dem::System s(quiet());
+  const int m = s.addMaterial(alumina());
+  s.addParticle(Vec3::Zero(), Vec3::Zero(), 0.5 * 3.09e-3, m);
+  dem::Material mt = s.material(m);
+  mt.density = 1000;
+  expectError([&] { s.setMaterialProperties(m, mt); }, {"alumina", "density cannot change", "3586"});
+  mt = s.material(m);
+  mt.name = "glass";
+  expectError([&] { s.setMaterialProperties(m, mt); }, {"'alumina'", "not 'glass'"});
+  mt = s.material(m);
+  mt.youngsModulus = 0;
+  expectError([&] { s.setMaterialProperties(m, mt); }, {"alumina", "Young"});
+  expectError([&] { s.setMaterialProperties(4, s.material(m)); }, {"unknown material index 4"});
+  EXPECT_EQ(s.material(m).youngsModulus, 1e7);  // a refused change changes nothing
+  // a softer particle has a longer Rayleigh time, t_R ~ Y^(-1/2)
+  const double tr = s.rayleighTime();
+  mt = s.material(m);
+  mt.youngsModulus = 2.5e6;
+  s.setMaterialProperties(m, mt);
+  EXPECT_NEAR(s.rayleighTime() / tr, 2.0, 1e-12);
+}
+
 TEST(StlWall, BouncesLikeAPlane) {
   // the same impact on an STL floor (two triangles) and on a plane wall
   const std::string path = ::testing::TempDir() + "floor.stl";

@@ -74,6 +74,23 @@ TEST(Restart, BitIdenticalContinuation) {
   std::remove(path.c_str());
 }
 
+TEST(Restart, KeepsAChangedMaterial) {
+  dem::System b = smallBed(envThreads(1));
+  dem::Material mt = b.material(0);
+  mt.youngsModulus = 5e6;
+  mt.slidingFriction = 0.3;
+  b.setMaterialProperties(0, mt);
+  const std::string path = ::testing::TempDir() + "dem_restart_material.bin";
+  b.writeRestart(path);
+  dem::System c = dem::System::readRestart(path);
+  EXPECT_EQ(c.material(0).youngsModulus, 5e6);
+  EXPECT_EQ(c.material(0).slidingFriction, 0.3);
+  b.advance(500 * 1e-5);
+  c.advance(500 * 1e-5);
+  EXPECT_TRUE(identical(b, c)) << "the restart of a changed material runs differently";
+  std::remove(path.c_str());
+}
+
 TEST(FloatingPoint, NoExceptionsUnderTraps) {
   // OpenFOAM traps division by zero, invalid operations and overflow (FOAM_SIGFPE). The vector
   // contact law computes every lane, touching or not: none may raise an exception. The traps are

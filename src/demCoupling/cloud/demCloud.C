@@ -241,6 +241,8 @@ Foam::lsfb::demCloud::demCloud(const fvMesh& mesh, const vector& g)
         }
     }
 
+    changeMaterials();
+
     setBedBase();
 
     // -parallel: the DEM follows the mesh decomposition (a rank keeps the

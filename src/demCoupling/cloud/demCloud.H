@@ -18,7 +18,15 @@ Description
          random insertion in a region, then settling (dem::settle) with its
          own time step, before the CFD-DEM run.
     The DEM time step is then set to timeStep (dt_DEM) and gravity to
-    constant/g.
+    constant/g.  changeMaterials (optional) changes the mechanical entries
+    of named materials of the state read (e.g. a softer particle for a
+    packed bed or restart, which otherwise keep their own materials):
+
+        changeMaterials
+        {
+            alumina { youngsModulus 5e6; }  // youngsModulus, poissonRatio,
+        }                                   // restitution, slidingFriction,
+                                            // rollingFriction; not density
 
     Location: every coupling step each particle's cell is found by walking
     from its last cell across the face it lies beyond (convex cells); if the
@@ -135,6 +143,10 @@ class demCloud
 
         //- Read materials; returns the material indices by name
         void readMaterials(const dictionary& dict);
+
+        //- demProperties changeMaterials: change entries of the materials
+        //  of the DEM state read (a packed bed or restart holds its own)
+        void changeMaterials();
 
         //- Every entry of demProperties known (before any work)
         static void checkInput(const dictionary& dict, const fvMesh& mesh);

@@ -170,7 +170,7 @@ void Foam::lsfb::demCloud::checkInput
         dict,
         {
             "timeStep", "frozen", "bedBase", "settings", "vtk", "materials",
-            "pairs", "walls", "particles"
+            "pairs", "walls", "particles", "changeMaterials"
         }
     );
     const dictionary* vd = dict.findDict("vtk");
@@ -193,6 +193,38 @@ void Foam::lsfb::demCloud::checkInput
             }
         }
     };
+    // changeMaterials: each entry's keywords now (its materials are those
+    // of the state read, checked when it is); the density never changes
+    const dictionary* cm = dict.findDict("changeMaterials");
+    if (cm)
+    {
+        for (const entry& e : *cm)
+        {
+            if (!e.isDict())
+            {
+                FatalIOErrorInFunction(*cm)
+                    << "Entry " << e.keyword() << " of changeMaterials is not"
+                    << " a dictionary: give { youngsModulus ...; } etc. per"
+                    << " material" << exit(FatalIOError);
+            }
+            if (e.dict().found("density"))
+            {
+                FatalIOErrorInFunction(e.dict())
+                    << "changeMaterials/" << e.keyword() << "/density: the"
+                    << " density cannot change on particles that exist (their"
+                    << " masses hold it); pack the bed again with the new"
+                    << " density" << exit(FatalIOError);
+            }
+            checkKeywords
+            (
+                e.dict(),
+                {
+                    "youngsModulus", "poissonRatio", "restitution",
+                    "slidingFriction", "rollingFriction"
+                }
+            );
+        }
+    }
     const dictionary* sd = dict.findDict("settings");
     if (sd)
     {
@@ -505,3 +537,55 @@ void Foam::lsfb::demCloud::buildFromDict(const vector& g)
 
 
 // ************************************************************************* //
+
+
+void Foam::lsfb::demCloud::changeMaterials()
+{
+    // demProperties changeMaterials: a packed bed or restart keeps the
+    // materials it was written with; these entries change them (the pair
+    // constants follow, libdem System::setMaterialProperties).  Each change
+    // is logged; a restart that already holds the value changes nothing.
+    const dictionary* cmPtr = dict_.findDict("changeMaterials");
+    if (!cmPtr)
+    {
+        return;
+    }
+    for (const entry& e : *cmPtr)
+    {
+        // (its keywords and the density: checkInput)
+        const dictionary& md = e.dict();
+        try
+        {
+            const int k = system_->materialIndex(e.keyword());
+            dem::Material m = system_->material(k);
+            const dem::Material was = m;
+            md.readIfPresent("youngsModulus", m.youngsModulus);
+            md.readIfPresent("poissonRatio", m.poissonRatio);
+            md.readIfPresent("restitution", m.restitution);
+            md.readIfPresent("slidingFriction", m.slidingFriction);
+            md.readIfPresent("rollingFriction", m.rollingFriction);
+            system_->setMaterialProperties(k, m);
+            auto show = [&](const char* key, double a, double b)
+            {
+                if (md.found(key))
+                {
+                    Info<< "    changeMaterials: " << e.keyword() << ' ' << key
+                        << ' ' << a << " -> " << b
+                        << (a == b ? " (the state read holds it already)" : "")
+                        << nl;
+                }
+            };
+            show("youngsModulus", was.youngsModulus, m.youngsModulus);
+            show("poissonRatio", was.poissonRatio, m.poissonRatio);
+            show("restitution", was.restitution, m.restitution);
+            show("slidingFriction", was.slidingFriction, m.slidingFriction);
+            show("rollingFriction", was.rollingFriction, m.rollingFriction);
+        }
+        catch (const dem::Error& err)
+        {
+            FatalIOErrorInFunction(md)
+                << "changeMaterials/" << e.keyword() << ": " << err.what()
+                << exit(FatalIOError);
+        }
+    }
+}

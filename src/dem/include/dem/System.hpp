@@ -160,6 +160,11 @@ class System {
   int materialCount() const;
   /// The material with index k; throws Error on an unknown index.
   const Material& material(int k) const;
+  /// Replace the mechanical properties of material k (Y, nu, e, mu_s, mu_r) in a set-up that
+  /// exists, e.g. a bed read from a restart: the pair constants follow at once, the contacts
+  /// in progress go on with the new law. Throws Error on an unknown index, another name, a
+  /// changed density (the particles' masses hold it) or values addMaterial refuses.
+  void setMaterialProperties(int k, const Material& m);
   /// Override the restitution/friction used between materials a and b.
   void setPairProperties(int a, int b, double restitution, double slidingFriction,
                          double rollingFriction);
