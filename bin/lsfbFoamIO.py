@@ -158,7 +158,9 @@ def read_run_statistics(case):
     epsMax, contErrLocal, contErrCumulative, wallDEM(s), wallCoupling(s),
     wallCFD(s), ghosts, migrated, rssMaxRank(MB), rssTotal(MB), and since 2026-12
     heapInUseMaxRank(MB), demHeldMaxRank(MB), peakOverlapRatio (the deepest contact of the
-    step over the diameter) and kineticEnergy(J) of the particles."""
+    step over the diameter) and kineticEnergy(J) of the particles, and since 2026-12-18
+    neighbourRebuilds (the DEM's list rebuilds since the run's start) and contacts (its
+    particle-particle contacts now); NaN in the rows of an older solver."""
     columns, d = read_time_series(case, "lsfbDemFoam", "run.dat")
     return {c: d[:, k] for k, c in enumerate(columns)}
 

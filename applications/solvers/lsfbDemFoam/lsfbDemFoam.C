@@ -229,6 +229,17 @@ int main(int argc, char *argv[])
             );
             const scalar peakOverlap = coupling.cloud().peakOverlapRatio();
             const scalar kinetic = coupling.cloud().kineticEnergy();
+            // the DEM's own counts: its neighbour-list rebuilds since this
+            // run's start (the largest rank's: a rebuild is collective) and
+            // the particle-particle contacts now (summed over the ranks: a
+            // pair across two ranks counts on both)
+            const dem::Stats& demStats = coupling.cloud().system().stats();
+            const label rebuilds = returnReduce
+            (
+                label(demStats.neighbourRebuilds), maxOp<label>()
+            );
+            const label contacts =
+                returnReduce(label(demStats.contacts), sumOp<label>());
             if (runStatsFile.valid())
             {
                 runStatsFile()
@@ -238,7 +249,8 @@ int main(int argc, char *argv[])
                     << ' ' << wDEM << ' ' << wCpl << ' ' << wallCFD
                     << ' ' << ghosts << ' ' << migrated << ' ' << rssMax
                     << ' ' << rssSum << ' ' << heapMax << ' ' << demHeldMax
-                    << ' ' << peakOverlap << ' ' << kinetic << endl;
+                    << ' ' << peakOverlap << ' ' << kinetic
+                    << ' ' << rebuilds << ' ' << contacts << endl;
             }
             // Hertz's law is a small-strain law; a contact this deep means a
             // time step that lets particles run into each other between

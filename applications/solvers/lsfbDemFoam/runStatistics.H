@@ -9,7 +9,10 @@
 // dem::System::heldBytes, of the largest rank); the largest overlap over the
 // diameter in the coupling step's contacts (every DEM step) and the particles'
 // kinetic energy, translational and rotational: where a time step too large
-// shows first.
+// shows first; the DEM's neighbour-list rebuilds since the run's start (what
+// the Verlet skin costs) and its particle-particle contacts (twice the
+// contacts over the particles: the mean coordination number, which tells a
+// bed resting in enduring contacts from a fluidized one).
 autoPtr<OFstream> runStatsFile;
 if (Pstream::master())
 {
@@ -30,7 +33,7 @@ if (Pstream::master())
         << " contErrLocal contErrCumulative wallDEM(s) wallCoupling(s)"
         << " wallCFD(s) ghosts migrated rssMaxRank(MB) rssTotal(MB)"
         << " heapInUseMaxRank(MB) demHeldMaxRank(MB) peakOverlapRatio"
-        << " kineticEnergy(J)" << endl;
+        << " kineticEnergy(J) neighbourRebuilds contacts" << endl;
     runStatsFile().precision(12);
 }
 memInfo runMemory;
