@@ -105,8 +105,13 @@ Foam::autoPtr<Foam::lsfb::particleForce> Foam::lsfb::demCoupling::newForce
     {
         f.reset(dragModel::New(fd).ptr());
     }
-    else if (key == "lift")
+    else if
+    (
+        key == "lift"
+     || (key.size() > 4 && key.compare(key.size() - 4, 4, "Lift") == 0)
+    )
     {
+        // forces/lift, or another lift law beside it (rotationLift, ...)
         f.reset(liftModel::New(fd).ptr());
     }
     else

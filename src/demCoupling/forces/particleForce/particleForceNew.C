@@ -16,7 +16,8 @@ Foam::autoPtr<Foam::lsfb::particleForce> Foam::lsfb::particleForce::New
     {
         FatalIOErrorInFunction(dict)
             << "Unknown force " << forceType << " in forces" << nl << nl
-            << "Valid entries of forces are: drag, lift and" << nl
+            << "Valid entries of forces are: drag, lift (and more lifts,"
+            << " each under a name ending in Lift) and" << nl
             << dictionaryConstructorTablePtr_->sortedToc()
             << exit(FatalIOError);
     }

@@ -17,6 +17,7 @@ namespace lsfb
 Foam::lsfb::liftModel::liftModel(const dictionary& dict)
 :
     particleForce(dict),
+    entryName_(dict.dictName()),
     reactionFactor_(dict.getOrDefault<scalar>("reactionFactor", 1))
 {
     if (!(reactionFactor_ >= 0))
@@ -31,5 +32,5 @@ Foam::lsfb::liftModel::liftModel(const dictionary& dict)
 
 Foam::word Foam::lsfb::liftModel::modelName() const
 {
-    return "lift(" + type() + ")";
+    return entryName_ + "(" + type() + ")";
 }

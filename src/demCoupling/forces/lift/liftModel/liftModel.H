@@ -16,6 +16,12 @@ Description
             reactionFactor  1;      // optional, default 1 (see below)
         }
 
+    Several lifts add up: each under its own entry of forces, 'lift' or a
+    name ending in 'Lift', e.g. the shear lift and the rotational one:
+
+        lift            { model SaffmanMei; }
+        rotationLift    { model Magnus; }
+
     reactionFactor scales the lift's reaction on the fluid only (the particle
     always feels the law's force).  1 is Newton's third law.  The paper's code
     (Lethe's VANS assemblers of 2022, read for comparison) added the lift, in
@@ -46,6 +52,9 @@ class liftModel
     public particleForce
 {
     // Private Data
+
+        //- The entry of forces it was read from (lift, rotationLift, ...)
+        const word entryName_;
 
         //- Factor on the reaction in the fluid (entry reactionFactor)
         const scalar reactionFactor_;
@@ -84,7 +93,7 @@ public:
 
     // Member Functions
 
-        //- Shown in the log as lift(<law>)
+        //- Shown in the log as <entry>(<law>): lift(SaffmanMei)
         virtual word modelName() const;
 
         //- Entries of forces/lift
