@@ -10,6 +10,7 @@
 
 #include "IFstream.H"
 #include "wallPolyPatch.H"
+#include "mathematicalConstants.H"
 
 #include <algorithm>
 #include <array>
@@ -244,9 +245,11 @@ void Foam::functionObjects::bedStatistics::buildGeometry()
             << " about mid-bed (Fig. 4); floorLoad: the particles' downward"
             << " force on the wall 'floating' over the buoyant weight (eq. 35"
             << " times the area); wallLoad: the same on the other walls (the"
-            << " column's friction), both averaged over the DEM sub-steps" << nl
+            << " column's friction), both averaged over the DEM sub-steps;"
+            << " plume: the m = 1 azimuthal mode of vz of the particles at"
+            << " 0.1-0.6 H, 2 |<vz (r/R) exp(i theta)>| (m/s)" << nl
             << "# time bedHeight epsHeight(eq36) epsSlope(eq37) dP(Pa)"
-            << " dPeq35(Pa) centreToWall floorLoad wallLoad"
+            << " dPeq35(Pa) centreToWall floorLoad wallLoad plume(m/s)"
             << endl;
     }
     geometryDone_ = true;
@@ -260,7 +263,7 @@ void Foam::functionObjects::bedStatistics::readPrevious()
     const fileName dir(time_.globalPath()/functionObject::outputPrefix/name());
     const scalar tStart = time_.startTime().value();
     const scalar tol = 0.5*time_.deltaTValue();
-    std::vector<std::array<double, 9>> rows;
+    std::vector<std::array<double, 10>> rows;
     for (const fileName& sub : readDir(dir, fileName::DIRECTORY))
     {
         IFstream is(dir/sub/"bed.dat");
@@ -276,15 +279,15 @@ void Foam::functionObjects::bedStatistics::readPrevious()
                 continue;
             }
             std::istringstream ls(line);
-            std::array<double, 9> r;
-            r[6] = r[7] = r[8] = NaN();
+            std::array<double, 10> r;
+            r[6] = r[7] = r[8] = r[9] = NaN();
             bool ok = true;
             for (std::size_t k = 0; k < r.size(); ++k)
             {
                 std::string tok;
                 if (!(ls >> tok))
                 {
-                    // files without the centre/wall or the load columns
+                    // files without the centre/wall, load or plume columns
                     ok = (k >= 6);
                     break;
                 }
@@ -299,12 +302,12 @@ void Foam::functionObjects::bedStatistics::readPrevious()
     std::sort
     (
         rows.begin(), rows.end(),
-        [](const std::array<double, 9>& a, const std::array<double, 9>& b)
+        [](const std::array<double, 10>& a, const std::array<double, 10>& b)
         {
             return a[0] < b[0];
         }
     );
-    for (const std::array<double, 9>& r : rows)
+    for (const std::array<double, 10>& r : rows)
     {
         if (!t_.empty() && r[0] < t_.back() + tol)
         {
@@ -319,11 +322,12 @@ void Foam::functionObjects::bedStatistics::readPrevious()
         centreToWall_.push_back(r[6]);
         floorLoad_.push_back(r[7]);
         wallLoad_.push_back(r[8]);
+        plume_.push_back(r[9]);
         update(true);
     }
 
     // The series for the whole run, reserved now: the monitor's memory is
-    // then flat (no capacity doubling part-way through a long run; 72 bytes
+    // then flat (no capacity doubling part-way through a long run; 80 bytes
     // per coupling step), up to 500,000 steps beyond which they grow as usual
     {
         const scalar dt = time_.deltaTValue();
@@ -336,7 +340,7 @@ void Foam::functionObjects::bedStatistics::readPrevious()
             std::vector<double>* v :
             {
                 &t_, &H_, &epsHeight_, &epsSlope_, &dP_, &dP35_,
-                &centreToWall_, &floorLoad_, &wallLoad_
+                &centreToWall_, &floorLoad_, &wallLoad_, &plume_
             }
         )
         {
@@ -599,11 +603,41 @@ bool Foam::functionObjects::bedStatistics::execute()
         wallLoad = NaN();
     }
 
+    // The one-sided plume: 2 |<vz (r/R) exp(i theta)>| over the particles
+    // at 0.1-0.6 H (r cos(theta) = x, r sin(theta) = y: no angle needed)
+    scalar plume = NaN();
+    {
+        const std::vector<dem::Vec3>& pos = cloud.system().positions();
+        const std::vector<dem::Vec3>& vel = cloud.system().velocities();
+        const scalar z0 = floor_ + 0.1*H, z1 = floor_ + 0.6*H;
+        scalar sc = 0, ss = 0;
+        label n = 0;
+        for (label i = 0; i < cloud.size(); ++i)
+        {
+            const scalar z = pos[i].z();
+            if (z >= z0 && z < z1)
+            {
+                sc += vel[i].z()*pos[i].x();
+                ss += vel[i].z()*pos[i].y();
+                ++n;
+            }
+        }
+        reduce(sc, sumOp<scalar>());
+        reduce(ss, sumOp<scalar>());
+        reduce(n, sumOp<label>());
+        const scalar Rcol = std::sqrt(area_/constant::mathematical::pi);
+        if (n > 0)
+        {
+            plume = 2*std::hypot(sc, ss)/(n*Rcol);
+        }
+    }
+
     const scalar t = time_.value();
     t_.push_back(t);
     centreToWall_.push_back(cw);
     floorLoad_.push_back(floorLoad);
     wallLoad_.push_back(wallLoad);
+    plume_.push_back(plume);
     H_.push_back(H);
     epsHeight_.push_back(epsH);
     epsSlope_.push_back(epsSlope);
@@ -615,7 +649,7 @@ bool Foam::functionObjects::bedStatistics::execute()
         bedFile_()
             << t << ' ' << H << ' ' << epsH << ' ' << epsSlope << ' '
             << dP << ' ' << dP35 << ' ' << cw << ' ' << floorLoad << ' '
-            << wallLoad << endl;
+            << wallLoad << ' ' << plume << endl;
     }
 
     update(false);
@@ -725,6 +759,7 @@ void Foam::functionObjects::bedStatistics::writeSteady() const
     row("centreToWall", centreToWall_);
     row("floorLoad", floorLoad_);
     row("wallLoad", wallLoad_);
+    row("plume", plume_);
     os  << "dPeq35 " << dP35_.back() << nl;
 }
 

@@ -25,6 +25,11 @@ Description
         walls (wallLoad), averaged over the DEM sub-steps: a bed not fully
         fluidized rests partly on the floor, and floorLoad + wallLoad +
         dP/eq. 35 = 1 in the mean;
+      - the one-sided plume of Figs. 5-6: the m = 1 azimuthal mode of the
+        vz of the particles in the bed's body (heights 0.1-0.6 H above the
+        floor), 2 |<vz (r/R) exp(i theta)>| (bin/lsfbBedProfiles' plume_m1,
+        its body by height instead of by particle percentiles): a growing
+        circulation up one side and down the other shows here first;
 
     detects pseudo-steady state (the onset is the end of the bed height's
     transient by the marginal standard error rule, MSER, and the window from
@@ -135,6 +140,9 @@ class bedStatistics
         //- the particles' vertical load on the floating wall and on the
         //  other walls (the column), over the buoyant weight (eq. 35 x A)
         std::vector<double> floorLoad_, wallLoad_;
+        //- the one-sided plume: the m = 1 azimuthal mode of the body
+        //  particles' vz [m/s] (one side rising, the other sinking)
+        std::vector<double> plume_;
         scalar onset_;
         word status_;
         bool stopping_;
