@@ -158,7 +158,20 @@ int main(int argc, char *argv[])
         const scalar wallCFD =
             std::chrono::duration<double>(clock::now() - tCFD0).count();
 
-        runTime.write();
+        // The last step is always written (fluid, particles, DEM restart):
+        // an end time off the write grid would otherwise lose the state the
+        // run ends in (up to a write interval of work)
+        const bool lastStep =
+            runTime.value()
+          > runTime.endTime().value() - 0.5*runTime.deltaTValue();
+        if (lastStep && !runTime.writeTime())
+        {
+            runTime.writeNow();
+        }
+        else
+        {
+            runTime.write();
+        }
         if (runTime.writeTime())
         {
             coupling.write();
