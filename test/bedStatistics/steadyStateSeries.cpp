@@ -218,7 +218,7 @@ int main()
                     byFirst = true;
                     ++firstPass;
                 }
-                const std::size_t i0 = ss::mserTruncation(Hn, 50);
+                const std::size_t i0 = ss::onsetCandidate(Hn, 50);
                 if (i0 >= n || tn[n - 1] - tn[i0] < 2.0) continue;
                 if (!ss::trendless(tn, Hn, i0, 5, ss::t975(3), tol)) continue;
                 earliestOnset = std::min(earliestOnset, tn[i0]);
@@ -234,6 +234,30 @@ int main()
         check(latestFound <= 1.4*Tr, "  ... the latest first finding [s]", latestFound, 0, 1.4*Tr);
         check(firstPass <= seeds/5, "  ... seeds where the first pass alone finds one by then",
               firstPass, 0, seeds/5);
+    }
+
+    // 5c. A nearly frozen bed (alginate at 3 L/min): the height creeps by
+    //     0.01 mm/s with AR(1) noise of sd 1 um, far below the tolerance
+    //     (2.2 mm) and below the creep itself: MSER's minimum stays at the
+    //     boundary of its search, so the series' middle is the candidate,
+    //     accepted by the trend test against the tolerance, at 20 s.
+    {
+        std::mt19937_64 rng(33);
+        const double dt = 2e-3, tol = 2.2e-3;
+        const auto noise = ar1(rng, 10000, 0.0, 0.98, 1e-6);
+        std::vector<double> t(noise.size()), H(noise.size());
+        for (std::size_t i = 0; i < noise.size(); ++i)
+        {
+            t[i] = dt*(i + 1);
+            H[i] = 0.32 + 1e-5*t[i] + noise[i];
+        }
+        const std::size_t n = t.size();
+        const bool mserNone = ss::mserTruncation(H, 50) >= n;
+        const std::size_t i0 = ss::onsetCandidate(H, 50);
+        const bool accepted = i0 < n && ss::trendless(t, H, i0, 5, ss::t975(3), tol);
+        check(mserNone, "frozen creep: MSER alone finds no onset (1: none)", mserNone ? 1 : 0, 1, 1);
+        check(accepted, "frozen creep: the middle accepted as onset [s]", accepted ? t[i0] : -1,
+              9.9, 10.1);
     }
 
     // 6. Batches of 2 tau (5 batches in a window of 10 tau): batch means are

@@ -376,7 +376,9 @@ void Foam::functionObjects::bedStatistics::update(const bool replay)
     // Onset: the end of the transient of the bed height (MSER), provided the
     // window from it on has no significant trend: a slow drift has none
     const word before(status_);
-    const std::size_t i0 = ss::mserTruncation(H_, m);
+    // (or the series' middle where MSER's minimum lies at its boundary:
+    // ss::onsetCandidate)
+    const std::size_t i0 = ss::onsetCandidate(H_, m);
     // the height change that moves eq. 36 by the porosity tolerance
     const scalar tolH =
         (epsH < 1 && H > 0) ? tolPorosity_*H/(1 - epsH) : GREAT;

@@ -32,8 +32,9 @@ Description
         circulation up one side and down the other shows here first;
 
     detects pseudo-steady state (the onset is the end of the bed height's
-    transient by the marginal standard error rule, MSER, and the window from
-    it on must have no significant trend: steadyStateStatistics.H states
+    transient by the marginal standard error rule, MSER, or, where MSER's
+    minimum lies at the boundary of its search, the middle of the series;
+    the window from it on must have no significant trend: steadyStateStatistics.H states
     both; the trend tolerance is the height change that moves eq. 36 by the
     porosity tolerance), then averages from its onset, and stops the run
     (writing a last time) once every standard error is below its tolerance

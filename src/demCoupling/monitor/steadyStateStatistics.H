@@ -428,6 +428,25 @@ inline std::size_t mserTruncation
 }
 
 
+//- The onset the bedStatistics monitor tries on x (the bed height, checked
+//  every m samples): MSER's truncation, or, where its minimum lies at the
+//  boundary of its search (the transient may not be over by its rule), the
+//  middle of a series of at least 20 batches; the caller then accepts it
+//  only if the window from it has no trend beyond the tolerance
+//  (trendless).  A nearly frozen bed creeps by far less than the tolerance
+//  with still less noise, which keeps MSER's minimum at the boundary
+//  however long it runs.
+inline std::size_t onsetCandidate(const std::vector<double>& x, const std::size_t m)
+{
+    const std::size_t i0 = mserTruncation(x, m);
+    if (i0 >= x.size() && m > 0 && x.size() >= 20*m)
+    {
+        return (x.size()/2/m)*m;
+    }
+    return i0;
+}
+
+
 //- The answer the bedStatistics monitor reports for x[from, n):
 //  - batch means of B batches where they are trusted: each batch at least
 //    5 tau_u long (tau_int summed over lags up to half the window, plus
