@@ -20,6 +20,7 @@
 #include "Tuple2.H"
 
 #include <algorithm>
+#include <utility>
 
 // * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -159,6 +160,22 @@ void Foam::lsfb::demCloud::readMaterials(const dictionary& dict)
 }
 
 
+namespace
+{
+    // The entries of demProperties changeMaterials and the libdem material
+    // members they set (not the density: the particles' masses hold it)
+    const std::pair<const char*, double ::dem::Material::*>
+        changeableEntries[] =
+    {
+        {"youngsModulus", &::dem::Material::youngsModulus},
+        {"poissonRatio", &::dem::Material::poissonRatio},
+        {"restitution", &::dem::Material::restitution},
+        {"slidingFriction", &::dem::Material::slidingFriction},
+        {"rollingFriction", &::dem::Material::rollingFriction}
+    };
+}
+
+
 void Foam::lsfb::demCloud::checkInput
 (
     const dictionary& dict,
@@ -215,14 +232,12 @@ void Foam::lsfb::demCloud::checkInput
                     << " masses hold it); pack the bed again with the new"
                     << " density" << exit(FatalIOError);
             }
-            checkKeywords
-            (
-                e.dict(),
-                {
-                    "youngsModulus", "poissonRatio", "restitution",
-                    "slidingFriction", "rollingFriction"
-                }
-            );
+            wordList valid;
+            for (const auto& c : changeableEntries)
+            {
+                valid.append(c.first);
+            }
+            checkKeywords(e.dict(), valid);
         }
     }
     const dictionary* sd = dict.findDict("settings");
@@ -536,9 +551,6 @@ void Foam::lsfb::demCloud::buildFromDict(const vector& g)
 }
 
 
-// ************************************************************************* //
-
-
 void Foam::lsfb::demCloud::changeMaterials()
 {
     // demProperties changeMaterials: a packed bed or restart keeps the
@@ -557,29 +569,24 @@ void Foam::lsfb::demCloud::changeMaterials()
         try
         {
             const int k = system_->materialIndex(e.keyword());
-            dem::Material m = system_->material(k);
-            const dem::Material was = m;
-            md.readIfPresent("youngsModulus", m.youngsModulus);
-            md.readIfPresent("poissonRatio", m.poissonRatio);
-            md.readIfPresent("restitution", m.restitution);
-            md.readIfPresent("slidingFriction", m.slidingFriction);
-            md.readIfPresent("rollingFriction", m.rollingFriction);
-            system_->setMaterialProperties(k, m);
-            auto show = [&](const char* key, double a, double b)
+            const dem::Material was = system_->material(k);
+            dem::Material m = was;
+            for (const auto& c : changeableEntries)
             {
-                if (md.found(key))
+                md.readIfPresent(c.first, m.*c.second);
+            }
+            system_->setMaterialProperties(k, m);
+            for (const auto& c : changeableEntries)
+            {
+                if (md.found(c.first))
                 {
-                    Info<< "    changeMaterials: " << e.keyword() << ' ' << key
-                        << ' ' << a << " -> " << b
+                    const double a = was.*c.second, b = m.*c.second;
+                    Info<< "    changeMaterials: " << e.keyword() << ' '
+                        << c.first << ' ' << a << " -> " << b
                         << (a == b ? " (the state read holds it already)" : "")
                         << nl;
                 }
-            };
-            show("youngsModulus", was.youngsModulus, m.youngsModulus);
-            show("poissonRatio", was.poissonRatio, m.poissonRatio);
-            show("restitution", was.restitution, m.restitution);
-            show("slidingFriction", was.slidingFriction, m.slidingFriction);
-            show("rollingFriction", was.rollingFriction, m.rollingFriction);
+            }
         }
         catch (const dem::Error& err)
         {
@@ -589,3 +596,7 @@ void Foam::lsfb::demCloud::changeMaterials()
         }
     }
 }
+
+
+// ************************************************************************* //
+
