@@ -53,6 +53,7 @@ Foam::functionObjects::bedStatistics::bedStatistics
     percentile_(99),
     minAverage_(2),
     minBatch_(1),
+    finalWindow_(5),
     batches_(10),
     tolPorosity_(0.003),
     tolPressureDrop_(0.005),
@@ -87,7 +88,8 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
             "writeInterval",
             // bedStatistics
             "floor", "sliceThickness", "percentile", "minAverage",
-            "minBatch", "batches", "tolerances", "stopAtConvergence", "p"
+            "minBatch", "finalWindow", "batches", "tolerances",
+            "stopAtConvergence", "p"
         }
     );
 
@@ -96,6 +98,7 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
     percentile_ = dict.getOrDefault<scalar>("percentile", 99);
     minAverage_ = dict.getOrDefault<scalar>("minAverage", 2);
     minBatch_ = dict.getOrDefault<scalar>("minBatch", 1);
+    finalWindow_ = dict.getOrDefault<scalar>("finalWindow", 5);
     batches_ = dict.getOrDefault<label>("batches", 10);
     stopAtConvergence_ = dict.getOrDefault<bool>("stopAtConvergence", true);
     pName_ = dict.getOrDefault<word>("p", "p");
@@ -118,6 +121,7 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
     positive("sliceThickness", dz_);
     positive("minAverage", minAverage_);
     positive("minBatch", minBatch_);
+    positive("finalWindow", finalWindow_);
     positive("tolerances/porosity", tolPorosity_);
     positive("tolerances/pressureDrop", tolPressureDrop_);
     if (percentile_ <= 0 || percentile_ > 100)
@@ -659,6 +663,27 @@ bool Foam::functionObjects::bedStatistics::execute()
 }
 
 
+std::size_t Foam::functionObjects::bedStatistics::answerStart() const
+{
+    namespace ss = lsfb::steadyState;
+    if (t_.empty())
+    {
+        return 0;
+    }
+    if (onset_ >= 0)
+    {
+        return ss::indexAt(t_, onset_);
+    }
+    // a run that ended before the bed was steady: its last finalWindow
+    // seconds, as the paper averaged its runs (sec. 4)
+    if (ended_ && t_.back() - t_.front() >= finalWindow_*(1 - 1e-9))
+    {
+        return ss::indexAt(t_, t_.back() - finalWindow_*(1 - 1e-9));
+    }
+    return t_.size();
+}
+
+
 Foam::lsfb::steadyState::estimate
 Foam::functionObjects::bedStatistics::answer
 (
@@ -691,17 +716,24 @@ Foam::functionObjects::bedStatistics::answer
 void Foam::functionObjects::bedStatistics::logState(Ostream& os) const
 {
     namespace ss = lsfb::steadyState;
-    if (onset_ < 0)
+    const std::size_t i0 = answerStart();
+    if (i0 >= t_.size())
     {
         os  << "not steady yet (the bed height's transient is not over)"
             << nl;
         return;
     }
-    const std::size_t i0 = ss::indexAt(t_, onset_);
     const ss::estimate eS = answer(epsSlope_, i0);
     const ss::estimate eH = answer(epsHeight_, i0);
     const ss::estimate eP = answer(dP_, i0);
-    os  << "averaged over [" << onset_ << ", " << t_.back() << "] s:" << nl
+    if (onset_ < 0)
+    {
+        os  << "its last " << finalWindow_ << " s (finalWindow; the bed"
+            << " height moved by "
+            << ss::trend(t_, H_, i0, batches_).b*(t_.back() - t_[i0])
+            << " m across them)," << nl;
+    }
+    os  << "averaged over [" << t_[i0] << ", " << t_.back() << "] s:" << nl
         << "    eps eq. 37 " << eS.mean << " +- " << eS.se
         << ", eps eq. 36 " << eH.mean << " +- " << eH.se
         << ", dP " << eP.mean << " +- " << eP.se << " Pa (eq. 35 "
@@ -737,11 +769,18 @@ void Foam::functionObjects::bedStatistics::writeSteady() const
         << "tEnd        " << t_.back() << nl
         << "tolerances  porosity " << tolPorosity_ << " pressureDrop "
         << tolPressureDrop_ << nl;
-    if (onset_ < 0)
+    const std::size_t i0 = answerStart();
+    if (i0 >= t_.size())
     {
         return;
     }
-    const std::size_t i0 = ss::indexAt(t_, onset_);
+    if (onset_ < 0)
+    {
+        os  << "# not steady when the run ended: the means below are over its"
+            << " last " << finalWindow_ << " s (finalWindow; the paper's"
+            << " averaging), not a pseudo-steady answer; drift: each"
+            << " quantity's straight-line change across that window" << nl;
+    }
     os  << "window      " << t_[i0] << ' ' << t_.back() << nl
         << "# quantity mean se halfWidth95 lag1(batch means) samples"
         << " batchSize tauInt(s) method trusted" << nl;
@@ -763,6 +802,25 @@ void Foam::functionObjects::bedStatistics::writeSteady() const
     row("wallLoad", wallLoad_);
     row("plume", plume_);
     os  << "dPeq35 " << dP35_.back() << nl;
+    if (onset_ < 0)
+    {
+        const double W = t_.back() - t_[i0];
+        os  << "drift";
+        for
+        (
+            const auto& q :
+            {
+                std::make_pair("bedHeight", &H_),
+                std::make_pair("epsHeight", &epsHeight_),
+                std::make_pair("epsSlope", &epsSlope_),
+                std::make_pair("dP", &dP_)
+            }
+        )
+        {
+            os  << ' ' << q.first << ' ' << ss::trend(t_, *q.second, i0, batches_).b*W;
+        }
+        os  << nl;
+    }
 }
 
 
@@ -775,8 +833,10 @@ bool Foam::functionObjects::bedStatistics::write()
 
 bool Foam::functionObjects::bedStatistics::end()
 {
+    const bool first = !ended_;
+    ended_ = true;      // the final window's means, where the bed is not steady
     writeSteady();
-    if (log && !ended_)
+    if (log && first)
     {
         Info<< type() << ' ' << name() << ": end of run at t = "
             << (t_.empty() ? time_.value() : t_.back()) << " s: "

@@ -57,7 +57,12 @@ Description
     Writes postProcessing/<name>/<startTime>/bed.dat (the time series) and
     steady.dat (the answer: means, standard errors, 95 % half-widths, the
     window, the onset and the status: converged, not converged or not
-    steady).  The same measures as bin/lsfbBedAnalysis (which reads the
+    steady).  A run that is still not steady (no onset) when it ends gets
+    the means over its last finalWindow seconds instead (default 5 s, the
+    paper's averaging, sec. 4: "the average among the last 5 seconds"),
+    with the straight-line change of each quantity across that window
+    (drift): the status stays 'not steady', so no script mistakes it for a
+    pseudo-steady answer.  The same measures as bin/lsfbBedAnalysis (which reads the
     written fields afterwards).
 
     In system/controlDict:
@@ -73,6 +78,8 @@ Description
                 percentile      99;     // bed top [%]
                 minAverage      2;      // shortest averaging window [s]
                 minBatch        1;      // shortest batch [s] (oscillating beds)
+                finalWindow     5;      // a run ending not steady: the means
+                                        // over its last 5 s [s]
                 batches         10;     // batch means
                 tolerances
                 {
@@ -114,6 +121,7 @@ class bedStatistics
         scalar percentile_;
         scalar minAverage_;
         scalar minBatch_;
+        scalar finalWindow_;
         label batches_;
         scalar tolPorosity_;
         scalar tolPressureDrop_;
@@ -165,6 +173,11 @@ class bedStatistics
         fileName outputDir() const;
         void writeSteady() const;
         void logState(Ostream& os) const;
+
+        //- The first sample of the answer's window: the onset, or the
+        //  last finalWindow seconds of a run that ended not steady; the
+        //  series' size where there is no answer (yet)
+        std::size_t answerStart() const;
 
         //- The monitor's answer for series x from sample i0 (steadyMean
         //  with the sample times and the quantity's tolerance)
