@@ -778,12 +778,13 @@ void Foam::functionObjects::bedStatistics::writeSteady() const
     {
         os  << "# not steady when the run ended: the means below are over its"
             << " last " << finalWindow_ << " s (finalWindow; the paper's"
-            << " averaging), not a pseudo-steady answer; drift: each"
-            << " quantity's straight-line change across that window" << nl;
+            << " averaging), not a pseudo-steady answer" << nl;
     }
     os  << "window      " << t_[i0] << ' ' << t_.back() << nl
         << "# quantity mean se halfWidth95 lag1(batch means) samples"
-        << " batchSize tauInt(s) method trusted" << nl;
+        << " batchSize tauInt(s) method trusted; drift: the straight-line"
+        << " change of bedHeight, epsHeight, epsSlope and dP across the window"
+        << nl;
     const double dt = time_.deltaTValue();
     auto row = [&](const char* key, const std::vector<double>& x)
     {
@@ -802,7 +803,9 @@ void Foam::functionObjects::bedStatistics::writeSteady() const
     row("wallLoad", wallLoad_);
     row("plume", plume_);
     os  << "dPeq35 " << dP35_.back() << nl;
-    if (onset_ < 0)
+    // how far each answer moved across its window (the straight-line fit's
+    // change): a mean of a quantity that still drifts is only as good as
+    // its drift, whatever its standard error
     {
         const double W = t_.back() - t_[i0];
         os  << "drift";

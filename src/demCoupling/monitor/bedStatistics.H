@@ -57,12 +57,12 @@ Description
     Writes postProcessing/<name>/<startTime>/bed.dat (the time series) and
     steady.dat (the answer: means, standard errors, 95 % half-widths, the
     window, the onset and the status: converged, not converged or not
-    steady).  A run that is still not steady (no onset) when it ends gets
-    the means over its last finalWindow seconds instead (default 5 s, the
-    paper's averaging, sec. 4: "the average among the last 5 seconds"),
-    with the straight-line change of each quantity across that window
-    (drift): the status stays 'not steady', so no script mistakes it for a
-    pseudo-steady answer.  The same measures as bin/lsfbBedAnalysis (which reads the
+    steady) and the straight-line change of the bed height, eqs. 36-37 and
+    dP across the window (drift).  A run that is still not steady (no
+    onset) when it ends gets the means over its last finalWindow seconds
+    instead (default 5 s, the paper's averaging, sec. 4: "the average among
+    the last 5 seconds"): the status stays 'not steady', so no script
+    mistakes it for a pseudo-steady answer.  The same measures as bin/lsfbBedAnalysis (which reads the
     written fields afterwards).
 
     In system/controlDict:
