@@ -653,6 +653,7 @@ void Foam::lsfb::demCoupling::particleForces
     const scalarField& epsI = eps_.primitiveField();
     const vectorField& UI = U.primitiveField();
     const scalar mu = fluid.mu;
+    Ustar_ = UI;
 
     // Interpolation to the particle centre: one set of tet weights per
     // particle serves every interpolated field
@@ -764,10 +765,16 @@ void Foam::lsfb::demCoupling::particleToFluidSource()
     //    The implicit drag the DEM actually applied over the sub-steps,
     //    beta (u_p - v_mean), comes back from the DEM (dragForces), so the
     //    fluid takes exactly the opposite momentum.  The fluid's source is
-    //    implicit in its cell velocity U_c: -beta U_c + beta (U_c* - f_d/beta)
-    //    with U_c* the cell velocity the force was evaluated with, which is
-    //    -f_d once U_c = U_c*, whether u_p was U_c* (interpolation cell) or
-    //    interpolated to the particle (cellPoint).
+    //    implicit in its cell velocity U_c: -K (U_c - U_c*) - f, with f the
+    //    forces the particles got (into the fluid) and U_c* the cell velocity
+    //    they were evaluated with: -f once U_c = U_c*, whether u_p was U_c*
+    //    (interpolation cell) or interpolated to the particle (cellPoint).
+    //    K and f are smoothed each as a field; the source is assembled from
+    //    the smoothed K and f and the unsmoothed U*, so it sums to -sum f in
+    //    the column whatever the smoothing: smoothing K U* as one field
+    //    instead (K_s U - (K U*)_s) moved drag from dense cells of slow
+    //    interstitial flow into faster neighbours and the fluid carried
+    //    2 % more than the bed's weight (Gidaspow, alumina 40 L/min).
     //    Each particle's record of the forces it was given comes back with
     //    it (slots re-ordered, -parallel: particles that crossed to another
     //    rank).  A particle that arrived from another rank gives its
@@ -794,8 +801,10 @@ void Foam::lsfb::demCoupling::particleToFluidSource()
             vMean = rec.Ucell - fImplicit/rec.SpAll;
         }
 
+        // the explicit force this particle's reaction takes from the fluid:
+        // -Su - K (U* - v_mean) (the implicit drag the DEM applied, at U*)
         K[c] += rec.SpFluid;
-        F[c] += rec.SpFluid*vMean - rec.SuFluid;
+        F[c] -= rec.SuFluid + rec.SpFluid*(rec.Ucell - vMean);
         Fpf[c] += rec.SuAll + fImplicit;
         vOld_[i] = v;
     }
@@ -819,6 +828,14 @@ void Foam::lsfb::demCoupling::particleToFluidSource()
             sourceSmoothing.smooth(Fpf_);
         }
     }
+    // the implicit part's explicit half, K U*, with the cell velocity the
+    // forces were evaluated with (a cell that smoothing gave a share of K
+    // has its own U*)
+    if (Ustar_.size() == K.size())
+    {
+        Fexp_.primitiveFieldRef() += Ksp_.primitiveField()*Ustar_;
+    }
+    Fexp_.correctBoundaryConditions();
     Ksp_.correctBoundaryConditions();
     Fpf_.correctBoundaryConditions();
 
@@ -889,6 +906,9 @@ void Foam::lsfb::demCoupling::report(Ostream& os) const
         os  << ", with its own kernel: ";
         sourceSmoothing_->writeCoeffs(os);
     }
+    os  << nl << "    fluid's momentum source: -Ksp (U - U*) - f, f the"
+        << " particles' forces into the fluid, Ksp and f smoothed, U* the"
+        << " velocity they were evaluated with (conservative exchange)";
     os  << nl << "    bounded: ";
     if (bounded_)
     {

@@ -248,6 +248,11 @@ class demCoupling
         //- Particle velocity at the last coupling step (virtual mass)
         List<vector> vOld_;
 
+        //- The fluid velocity the forces were evaluated with (U_c*), every
+        //  cell: the implicit source -Ksp (U - U*) acts on the change of U
+        //  alone, so smoothing Ksp cannot create or destroy momentum
+        vectorField Ustar_;
+
         //- The particles' records (dem::System::memory) hold a force step
         bool recordsValid_;
 
