@@ -140,7 +140,7 @@ bool Foam::lsfb::demCoupling::checkInput(const dictionary& dict)
         vd,
         {
             "model", "smoothing", "sourceSmoothing", "smoothSources",
-            "bounded", "minimum", "maximum"
+            "momentumSource", "bounded", "minimum", "maximum"
         }
     );
     for (const word s : {"smoothing", "sourceSmoothing"})
@@ -459,6 +459,7 @@ Foam::lsfb::demCoupling::demCoupling
         dimensionedVector("zero", dimForce/dimVolume, Zero),
         zeroGradientFvPatchVectorField::typeName
     ),
+    conservativeSource_(false),
     wallDEM_(0),
     wallCoupling_(0),
     registration_(mesh, *this)
@@ -523,6 +524,15 @@ Foam::lsfb::demCoupling::demCoupling
         }
         bounded_ = vd.get<bool>("bounded");
         smoothSources_ = vd.getOrDefault<bool>("smoothSources", true);
+        const word ms(vd.getOrDefault<word>("momentumSource", "smoothedProduct"));
+        if (ms != "conservative" && ms != "smoothedProduct")
+        {
+            FatalIOErrorInFunction(vd)
+                << "voidFraction/momentumSource '" << ms << "' in "
+                << dict_.objectPath() << " is not one of (conservative"
+                << " smoothedProduct)" << exit(FatalIOError);
+        }
+        conservativeSource_ = (ms == "conservative");
         if (bounded_)
         {
             epsMin_ = vd.get<scalar>("minimum");
@@ -769,12 +779,14 @@ void Foam::lsfb::demCoupling::particleToFluidSource()
     //    forces the particles got (into the fluid) and U_c* the cell velocity
     //    they were evaluated with: -f once U_c = U_c*, whether u_p was U_c*
     //    (interpolation cell) or interpolated to the particle (cellPoint).
-    //    K and f are smoothed each as a field; the source is assembled from
-    //    the smoothed K and f and the unsmoothed U*, so it sums to -sum f in
-    //    the column whatever the smoothing: smoothing K U* as one field
-    //    instead (K_s U - (K U*)_s) moved drag from dense cells of slow
-    //    interstitial flow into faster neighbours and the fluid carried
-    //    2 % more than the bed's weight (Gidaspow, alumina 40 L/min).
+    //    With momentumSource conservative, K and f are smoothed each as a
+    //    field and the source is assembled from them and the unsmoothed U*,
+    //    so it sums to -sum f in the column whatever the smoothing.  The
+    //    default (smoothedProduct, the scheme the tutorials' bedElasticity
+    //    was calibrated with) smooths K and K U* - f: K_s U - (K U*)_s moves
+    //    drag from dense cells of slow interstitial flow into faster ones,
+    //    and the fluid carried 2 % more than the bed's weight (Gidaspow,
+    //    alumina 40 L/min; 6 % on quickBed).
     //    Each particle's record of the forces it was given comes back with
     //    it (slots re-ordered, -parallel: particles that crossed to another
     //    rank).  A particle that arrived from another rank gives its
@@ -801,10 +813,18 @@ void Foam::lsfb::demCoupling::particleToFluidSource()
             vMean = rec.Ucell - fImplicit/rec.SpAll;
         }
 
-        // the explicit force this particle's reaction takes from the fluid:
-        // -Su - K (U* - v_mean) (the implicit drag the DEM applied, at U*)
         K[c] += rec.SpFluid;
-        F[c] -= rec.SuFluid + rec.SpFluid*(rec.Ucell - vMean);
+        if (conservativeSource_)
+        {
+            // the explicit force this particle's reaction takes from the
+            // fluid: -Su - K (U* - v_mean) (the implicit drag the DEM
+            // applied, at U*); K U* is added after the smoothing
+            F[c] -= rec.SuFluid + rec.SpFluid*(rec.Ucell - vMean);
+        }
+        else
+        {
+            F[c] += rec.SpFluid*vMean - rec.SuFluid;
+        }
         Fpf[c] += rec.SuAll + fImplicit;
         vOld_[i] = v;
     }
@@ -831,11 +851,11 @@ void Foam::lsfb::demCoupling::particleToFluidSource()
     // the implicit part's explicit half, K U*, with the cell velocity the
     // forces were evaluated with (a cell that smoothing gave a share of K
     // has its own U*)
-    if (Ustar_.size() == K.size())
+    if (conservativeSource_)
     {
         Fexp_.primitiveFieldRef() += Ksp_.primitiveField()*Ustar_;
+        Fexp_.correctBoundaryConditions();
     }
-    Fexp_.correctBoundaryConditions();
     Ksp_.correctBoundaryConditions();
     Fpf_.correctBoundaryConditions();
 
@@ -906,9 +926,18 @@ void Foam::lsfb::demCoupling::report(Ostream& os) const
         os  << ", with its own kernel: ";
         sourceSmoothing_->writeCoeffs(os);
     }
-    os  << nl << "    fluid's momentum source: -Ksp (U - U*) - f, f the"
-        << " particles' forces into the fluid, Ksp and f smoothed, U* the"
-        << " velocity they were evaluated with (conservative exchange)";
+    if (conservativeSource_)
+    {
+        os  << nl << "    fluid's momentum source: -Ksp (U - U*) - f, f the"
+            << " particles' forces into the fluid, Ksp and f smoothed, U* the"
+            << " velocity they were evaluated with (conservative exchange)";
+    }
+    else
+    {
+        os  << nl << "    fluid's momentum source: -Ksp U + (Ksp U* - f), both"
+            << " parts smoothed (smoothedProduct; momentumSource conservative"
+            << " takes exactly what the particles got)";
+    }
     os  << nl << "    bounded: ";
     if (bounded_)
     {

@@ -248,6 +248,11 @@ class demCoupling
         //- Particle velocity at the last coupling step (virtual mass)
         List<vector> vOld_;
 
+        //- momentumSource conservative: the fluid's source is assembled
+        //  as -Ksp (U - U*) - f (smoothed Ksp and f); else (smoothedProduct)
+        //  as -Ksp U + (Ksp U* - f) with both parts smoothed
+        bool conservativeSource_;
+
         //- The fluid velocity the forces were evaluated with (U_c*), every
         //  cell: the implicit source -Ksp (U - U*) acts on the change of U
         //  alone, so smoothing Ksp cannot create or destroy momentum
