@@ -663,7 +663,10 @@ void Foam::lsfb::demCoupling::particleForces
     const scalarField& epsI = eps_.primitiveField();
     const vectorField& UI = U.primitiveField();
     const scalar mu = fluid.mu;
-    Ustar_ = UI;
+    if (conservativeSource_)
+    {
+        Ustar_ = UI;    // the source's U* (particleToFluidSource)
+    }
 
     // Interpolation to the particle centre: one set of tet weights per
     // particle serves every interpolated field

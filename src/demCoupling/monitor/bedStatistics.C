@@ -852,7 +852,6 @@ bool Foam::functionObjects::bedStatistics::end()
         logState(Info);
         Info<< endl;
     }
-    ended_ = true;
     return true;
 }
 
