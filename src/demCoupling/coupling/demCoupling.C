@@ -524,7 +524,7 @@ Foam::lsfb::demCoupling::demCoupling
         }
         bounded_ = vd.get<bool>("bounded");
         smoothSources_ = vd.getOrDefault<bool>("smoothSources", true);
-        const word ms(vd.getOrDefault<word>("momentumSource", "conservative"));
+        const word ms(vd.getOrDefault<word>("momentumSource", "smoothedProduct"));
         if (ms != "conservative" && ms != "smoothedProduct")
         {
             FatalIOErrorInFunction(vd)
@@ -782,14 +782,16 @@ void Foam::lsfb::demCoupling::particleToFluidSource()
     //    forces the particles got (into the fluid) and U_c* the cell velocity
     //    they were evaluated with: -f once U_c = U_c*, whether u_p was U_c*
     //    (interpolation cell) or interpolated to the particle (cellPoint).
-    //    With momentumSource conservative (the default), K and f are
-    //    smoothed each as a field and the source is assembled from them and
-    //    the unsmoothed U*, so it sums to -sum f in the column whatever the
-    //    smoothing.  The older assembly (smoothedProduct, until 2026-12-23
-    //    the default) smooths K and K U* - f: K_s U - (K U*)_s moves drag
-    //    from dense cells of slow interstitial flow into faster ones, and the
-    //    fluid carried 2 % more than the bed's weight (Gidaspow, alumina
-    //    40 L/min; 6 % on quickBed).
+    //    With momentumSource conservative, K and f are smoothed each as a
+    //    field and the source is assembled from them and the unsmoothed U*,
+    //    so it sums to -sum f in the column whatever the smoothing.  The
+    //    default (smoothedProduct) smooths K and K U* - f: K_s U - (K U*)_s
+    //    moves drag from dense cells of slow interstitial flow into faster
+    //    ones, and the fluid carried 2 % more than the bed's weight
+    //    (Gidaspow, alumina 40 L/min; 6 % on quickBed).  That drag in the
+    //    fast cells is what holds the tutorials' beds still: with the
+    //    conservative source and bedElasticity C = 16 they form a one-sided
+    //    plume of 7-15 cm/s at 50-55 L/min (validation/bedStructure).
     //    Each particle's record of the forces it was given comes back with
     //    it (slots re-ordered, -parallel: particles that crossed to another
     //    rank).  A particle that arrived from another rank gives its
@@ -938,9 +940,8 @@ void Foam::lsfb::demCoupling::report(Ostream& os) const
     else
     {
         os  << nl << "    fluid's momentum source: -Ksp U + (Ksp U* - f), both"
-            << " parts smoothed (smoothedProduct: the fluid takes more or less"
-            << " than the particles got; the default, conservative, takes exactly"
-            << " that)";
+            << " parts smoothed (smoothedProduct; momentumSource conservative"
+            << " takes exactly what the particles got)";
     }
     os  << nl << "    bounded: ";
     if (bounded_)
