@@ -393,6 +393,7 @@ Foam::lsfb::demCoupling::demCoupling
     bounded_(false),
     smoothSources_(true),
     interpolateToParticle_(false),
+    smoothedFluidVelocity_(false),
     epsMin_(0),
     epsMax_(1),
     forces_(),
@@ -524,7 +525,7 @@ Foam::lsfb::demCoupling::demCoupling
         }
         bounded_ = vd.get<bool>("bounded");
         smoothSources_ = vd.getOrDefault<bool>("smoothSources", true);
-        const word ms(vd.getOrDefault<word>("momentumSource", "smoothedProduct"));
+        const word ms(vd.getOrDefault<word>("momentumSource", "conservative"));
         if (ms != "conservative" && ms != "smoothedProduct")
         {
             FatalIOErrorInFunction(vd)
@@ -549,7 +550,7 @@ Foam::lsfb::demCoupling::demCoupling
 
     // Fluid quantities at the particle
     {
-        const word m(dict_.getOrDefault<word>("interpolation", "cell"));
+        const word m(dict_.getOrDefault<word>("interpolation", "smoothed"));
         if (m == "cell")
         {
             interpolateToParticle_ = false;
@@ -558,12 +559,23 @@ Foam::lsfb::demCoupling::demCoupling
         {
             interpolateToParticle_ = true;
         }
+        else if (m == "smoothed")
+        {
+            // The cell value of U smoothed by the source's operator S (the
+            // void fraction's or sourceSmoothing): S is symmetric in the
+            // volume-weighted inner product (its matrix is V - L^2 Lap,
+            // Lap symmetric), so sum_p K_p (S U)_p = sum_c V_c (S K)_c U_c:
+            // the particles' drag and the fluid's smoothed implicit
+            // reaction -K_s U balance in total, and a particle beside a
+            // fast channel feels that channel as the fluid there feels it
+            smoothedFluidVelocity_ = true;
+        }
         else
         {
             FatalIOErrorInFunction(dict_)
                 << "Unknown interpolation " << m << nl
-                << "Valid interpolation entries are: (cell cellPoint)"
-                << exit(FatalIOError);
+                << "Valid interpolation entries are: (cell cellPoint"
+                << " smoothed)" << exit(FatalIOError);
         }
     }
 
@@ -681,6 +693,18 @@ void Foam::lsfb::demCoupling::particleForces
             wInterp.reset(new interpolationCellPoint<vector>(*fluid.vorticity));
         }
     }
+    // interpolation smoothed: U smoothed like the momentum source
+    tmp<vectorField> tUs;
+    if (smoothedFluidVelocity_)
+    {
+        volVectorField Us("UsmoothedAtParticles", U);
+        const smoothingModel& S =
+            sourceSmoothing_.valid() ? sourceSmoothing_() : smoothing_();
+        S.smooth(Us);
+        tUs = tmp<vectorField>(new vectorField(Us.primitiveField()));
+    }
+    const vectorField& UatParticles = tUs.valid() ? tUs() : UI;
+
     const std::vector<dem::Vec3>& pos = sys.positions();
     const std::vector<std::int64_t>& ids = sys.ids();
 
@@ -708,7 +732,7 @@ void Foam::lsfb::demCoupling::particleForces
         }
         else
         {
-            ps.Uf = UI[ps.celli];
+            ps.Uf = UatParticles[ps.celli];
             ps.eps = epsI[ps.celli];
             if (needVorticity_)
             {
@@ -782,16 +806,18 @@ void Foam::lsfb::demCoupling::particleToFluidSource()
     //    forces the particles got (into the fluid) and U_c* the cell velocity
     //    they were evaluated with: -f once U_c = U_c*, whether u_p was U_c*
     //    (interpolation cell) or interpolated to the particle (cellPoint).
-    //    With momentumSource conservative, K and f are smoothed each as a
-    //    field and the source is assembled from them and the unsmoothed U*,
-    //    so it sums to -sum f in the column whatever the smoothing.  The
-    //    default (smoothedProduct) smooths K and K U* - f: K_s U - (K U*)_s
+    //    With momentumSource conservative (the default), K and f are
+    //    smoothed each as a field and the source is assembled from them and
+    //    the unsmoothed U*, so it sums to -sum f in the column whatever the
+    //    smoothing.  smoothedProduct smooths K and K U* - f: K_s U - (K U*)_s
     //    moves drag from dense cells of slow interstitial flow into faster
     //    ones, and the fluid carried 2 % more than the bed's weight
-    //    (Gidaspow, alumina 40 L/min; 6 % on quickBed).  That drag in the
-    //    fast cells is what holds the tutorials' beds still: with the
-    //    conservative source and bedElasticity C = 16 they form a one-sided
-    //    plume of 7-15 cm/s at 50-55 L/min (validation/bedStructure).
+    //    (Gidaspow, alumina 40 L/min; 6 % on quickBed).  That extra drag in
+    //    the fast cells held the beds still where the conservative source
+    //    with the particles at their cell's U let a one-sided plume of
+    //    7-15 cm/s form (bedElasticity C = 16, 40-55 L/min); with the
+    //    particles at the smoothed U (interpolation smoothed, the default)
+    //    the conservative bed stays still (validation/bedStructure).
     //    Each particle's record of the forces it was given comes back with
     //    it (slots re-ordered, -parallel: particles that crossed to another
     //    rank).  A particle that arrived from another rank gives its
@@ -920,6 +946,8 @@ void Foam::lsfb::demCoupling::report(Ostream& os) const
     os  << nl << "    fluid velocity, void fraction, vorticity at the particle: "
         << (interpolateToParticle_
             ? "interpolated to its centre (cellPoint)"
+            : smoothedFluidVelocity_
+            ? "its cell's, U smoothed like the momentum source (smoothed)"
             : "its cell's (cell)");
     os  << nl << "    momentum source smoothed like eps: "
         << (smoothSources_

@@ -212,6 +212,12 @@ class demCoupling
         //  interpolated to its centre (cellPoint) or its cell's (cell)
         bool interpolateToParticle_;
 
+        //- The fluid velocity at the particle is its cell's value of U
+        //  smoothed with the momentum source's kernel (interpolation
+        //  smoothed): the drag on the particle and its reaction on the
+        //  fluid are spread by the same symmetric operator
+        bool smoothedFluidVelocity_;
+
         //- Bounds (if bounded)
         scalar epsMin_;
         scalar epsMax_;
