@@ -698,9 +698,7 @@ void Foam::lsfb::demCoupling::particleForces
     if (smoothedFluidVelocity_)
     {
         volVectorField Us("UsmoothedAtParticles", U);
-        const smoothingModel& S =
-            sourceSmoothing_.valid() ? sourceSmoothing_() : smoothing_();
-        S.smooth(Us);
+        sourceKernel().smooth(Us);
         tUs = tmp<vectorField>(new vectorField(Us.primitiveField()));
     }
     const vectorField& UatParticles = tUs.valid() ? tUs() : UI;
@@ -865,8 +863,7 @@ void Foam::lsfb::demCoupling::particleToFluidSource()
     F /= rho_*V;
     Fpf /= V;
 
-    const smoothingModel& sourceSmoothing =
-        sourceSmoothing_.valid() ? sourceSmoothing_() : smoothing_();
+    const smoothingModel& sourceSmoothing = sourceKernel();
     if (smoothSources_ && sourceSmoothing.active())
     {
         // Spread the source like the void fraction (see implicitDiffusion.H)

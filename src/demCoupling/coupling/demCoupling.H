@@ -300,6 +300,13 @@ class demCoupling
         ) const;
 
         //- the forces on the particles,
+        //- The momentum source's smoothing operator: sourceSmoothing where
+        //  given, else the void fraction's
+        const smoothingModel& sourceKernel() const
+        {
+            return sourceSmoothing_.valid() ? sourceSmoothing_() : smoothing_();
+        }
+
         void particleForces(const volVectorField& U, const fluidData& fluid);
 
         //- the particle -> fluid momentum source after the DEM sub-steps
