@@ -569,6 +569,20 @@ Foam::lsfb::demCoupling::demCoupling
             // reaction -K_s U balance in total, and a particle beside a
             // fast channel feels that channel as the fluid there feels it
             smoothedFluidVelocity_ = true;
+            if (!smoothSources_ && sourceKernel().active())
+            {
+                // the balance needs the source spread by the same S: with
+                // an unsmoothed source the particles would feel S U but
+                // the fluid return K U at the cell
+                FatalIOErrorInFunction(dict_)
+                    << "interpolation smoothed needs the momentum source"
+                    << " smoothed by the same operator, but"
+                    << " voidFraction/smoothSources is no in "
+                    << dict_.objectPath() << nl
+                    << "Use interpolation cell (or cellPoint) with"
+                    << " smoothSources no, or smoothSources yes"
+                    << exit(FatalIOError);
+            }
         }
         else
         {
