@@ -299,7 +299,6 @@ class demCoupling
             fluidFields& fields
         ) const;
 
-        //- the forces on the particles,
         //- The momentum source's smoothing operator: sourceSmoothing where
         //  given, else the void fraction's
         const smoothingModel& sourceKernel() const
@@ -307,6 +306,7 @@ class demCoupling
             return sourceSmoothing_.valid() ? sourceSmoothing_() : smoothing_();
         }
 
+        //- the forces on the particles,
         void particleForces(const volVectorField& U, const fluidData& fluid);
 
         //- the particle -> fluid momentum source after the DEM sub-steps
