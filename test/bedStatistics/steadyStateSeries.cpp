@@ -19,7 +19,11 @@
 //     in ~95 % of the seeds it accepts;
 //   - a slow drift below the tolerance is bounded by the spread, one above
 //     it is not;
-//   - a series with NaN has no answer and raises no floating-point trap.
+//   - a series with NaN has no answer and raises no floating-point trap;
+//   - the convergence verdict: a window whose standard errors are all
+//     small is refused where one quantity ramps by several tolerances
+//     across it (a porosity that creeps, a plume that grows), and accepted
+//     where everything only fluctuates.
 #include "steadyStateStatistics.H"
 
 #include <cfenv>
@@ -349,6 +353,63 @@ int main()
         fedisableexcept(FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW);
         check(std::isnan(e.mean) && !e.trusted, "NaN in the window: no answer, not trusted", e.trusted, 0, 0);
         check(std::isfinite(f.mean) && f.trusted, "  ... the finite part from its start: an answer", f.trusted, 1, 1);
+    }
+
+    // 9. The convergence verdict on a 6 s window at dt 2e-3 s, 5 batches
+    //    (the campaign's): eq. 37, eq. 36, dP, H fluctuating (AR(1), tau
+    //    9.5 samples, far inside the tolerances); (a) as is: converged in
+    //    >= 90 % of seeds; (b) eq. 37 ramps by 0.006 (2 tolerances) on
+    //    noise of sd 1.5e-3: its standard error alone (trusted, 1e-3) is
+    //    small, the verdict refuses it and names it (a steeper ramp on less
+    //    noise is refused already because no error estimate trusts it); (c) the plume measure grows
+    //    linearly from 0 to 0.11 m/s (Beetstra's alumina bed at 60 L/min)
+    //    with U = 0.127 m/s and tolerance 0.1 U: refused, named.
+    {
+        std::mt19937_64 rng(15);
+        const int seeds = 200;
+        int okA = 0, refusedB = 0, namedB = 0, smallSE_B = 0, refusedC = 0, namedC = 0;
+        for (int k = 0; k < seeds; ++k)
+        {
+            const std::size_t n = 3000;
+            std::vector<double> t(n);
+            for (std::size_t i = 0; i < n; ++i) t[i] = 2e-3*(i + 1);
+            auto eS = ar1(rng, n, 0.6275, 0.9, 3e-4);
+            auto eH = ar1(rng, n, 0.6294, 0.9, 2e-4);
+            auto dP = ar1(rng, n, 3600, 0.9, 3);
+            auto H = ar1(rng, n, 0.38, 0.9, 5e-5);
+            auto pl = ar1(rng, n, 0.003, 0.9, 1e-3);
+            const double U = 0.127, tolH = 0.003*0.38/(1 - 0.6294);
+            auto qs = [&](const std::vector<double>& s, const std::vector<double>& p)
+            {
+                return std::vector<ss::quantity>
+                {
+                    {"epsSlope", &s, 3e-3, 3e-3},
+                    {"epsHeight", &eH, 3e-3, 3e-3},
+                    {"dP", &dP, 18, 18},
+                    {"bedHeight", &H, HUGE_VAL, tolH},
+                    {"plume", &p, -1, 0.1*U}
+                };
+            };
+            if (ss::convergence(t, qs(eS, pl), 0, 5).converged) ++okA;
+
+            auto ramp = ar1(rng, n, 0.6275, 0.9, 1.5e-3);
+            for (std::size_t i = 0; i < n; ++i) ramp[i] += 0.006*t[i]/6;
+            const ss::estimate rs = ss::steadyMean(ramp, 0, 5, &t, 3e-3);
+            const ss::verdict b = ss::convergence(t, qs(ramp, pl), 0, 5);
+            if (!b.converged) ++refusedB;
+            if (rs.trusted && rs.se < 3e-3 && b.why.rfind("epsSlope drifts", 0) == 0) ++namedB;
+            if (rs.trusted && rs.se < 3e-3) ++smallSE_B;
+
+            auto grow = pl;
+            for (std::size_t i = 0; i < n; ++i) grow[i] = std::abs(grow[i] + 0.11*t[i]/6);
+            const ss::verdict c = ss::convergence(t, qs(eS, grow), 0, 5);
+            if (!c.converged) ++refusedC;
+            if (c.why.rfind("plume drifts", 0) == 0) ++namedC;
+        }
+        check(okA >= 0.9*seeds, "verdict: fluctuations only, converged (seeds)", okA, 0.9*seeds, seeds);
+        check(smallSE_B >= 0.9*seeds, "  eq. 37 ramp of 2 tol: trusted SE < tol (seeds)", smallSE_B, 0.9*seeds, seeds);
+        check(refusedB == seeds && namedB == smallSE_B, "  ... all refused; those by the drift, naming epsSlope", namedB, smallSE_B, smallSE_B);
+        check(refusedC == seeds && namedC == seeds, "  plume growing to 0.11 m/s: refused, named (seeds)", namedC, seeds, seeds);
     }
 
     std::printf("%s\n", failures ? "steadyStateSeries: FAILED" : "steadyStateSeries: all passed");

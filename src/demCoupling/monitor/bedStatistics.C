@@ -57,6 +57,7 @@ Foam::functionObjects::bedStatistics::bedStatistics
     batches_(10),
     tolPorosity_(0.003),
     tolPressureDrop_(0.005),
+    tolPlume_(0.1),
     stopAtConvergence_(true),
     pName_("p"),
     geometryDone_(false),
@@ -65,6 +66,7 @@ Foam::functionObjects::bedStatistics::bedStatistics
     firstSlice_(0),
     onset_(-1),
     status_("not steady"),
+    superficialVelocity_(0),
     stopping_(false),
     ended_(false)
 {
@@ -104,9 +106,10 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
     pName_ = dict.getOrDefault<word>("p", "p");
     if (const dictionary* td = dict.findDict("tolerances"))
     {
-        lsfb::checkKeywords(*td, {"porosity", "pressureDrop"});
+        lsfb::checkKeywords(*td, {"porosity", "pressureDrop", "plume"});
         tolPorosity_ = td->getOrDefault<scalar>("porosity", 0.003);
         tolPressureDrop_ = td->getOrDefault<scalar>("pressureDrop", 0.005);
+        tolPlume_ = td->getOrDefault<scalar>("plume", 0.1);
     }
 
     auto positive = [&](const char* key, const scalar v)
@@ -124,6 +127,7 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
     positive("finalWindow", finalWindow_);
     positive("tolerances/porosity", tolPorosity_);
     positive("tolerances/pressureDrop", tolPressureDrop_);
+    positive("tolerances/plume", tolPlume_);
     if (percentile_ <= 0 || percentile_ > 100)
     {
         FatalIOErrorInFunction(dict)
@@ -422,30 +426,50 @@ void Foam::functionObjects::bedStatistics::update(const bool replay)
         return;
     }
 
-    // Convergence: every standard error below its tolerance, each from an
-    // estimate that is trusted by its own rule (steadyMean: batch means of
-    // batches >= 5 tau_int, else the correlation time once the window holds
-    // >= 10 tau_int), and batches of at least minBatch seconds: a bed that
-    // oscillates (the half alumina bed: ~0.55 s) has a small tau_int, its
-    // autocorrelation nearly summing to zero, while batches shorter than a
-    // few periods alternate.  A quantity that neither resolves counts by
-    // its spread where it drifts less than its tolerance across the window.
-    const ss::estimate eS = answer(epsSlope_, i0);
-    const ss::estimate eH = answer(epsHeight_, i0);
-    const ss::estimate eP = answer(dP_, i0);
-    const ss::estimate eB = answer(H_, i0);
+    // Convergence (ss::convergence): every standard error below its
+    // tolerance, each from an estimate that is trusted by its own rule
+    // (steadyMean: batch means of batches >= 5 tau_int, else the
+    // correlation time once the window holds >= 10 tau_int, else the spread
+    // where the quantity drifts less than its tolerance), no answer
+    // drifting beyond its tolerance across the window, no one-sided plume
+    // growing by more than tolerances/plume of the superficial velocity
+    // (Beetstra's alumina bed at 60 L/min: a plume growing to 11 cm/s
+    // bent eq. 37 by 0.009 in a window whose bed height was steady), and
+    // batches of at least minBatch seconds: a bed that oscillates (the half
+    // alumina bed: ~0.55 s) has a small tau_int, its autocorrelation nearly
+    // summing to zero, while batches shorter than a few periods alternate.
     const std::size_t mb = (t_.size() - i0)/std::size_t(batches_);
     const scalar batchSeconds = mb*time_.deltaTValue();
-    const bool longBatches =
-        batchSeconds >= minBatch_*(1 - 1e-9)
-     && eS.trusted && eH.trusted && eP.trusted && eB.trusted;
-    if
-    (
-        longBatches
-     && eS.se <= tolPorosity_
-     && eH.se <= tolPorosity_
-     && eP.se <= tolPressureDrop_*std::abs(eP.mean)
-    )
+    const ss::verdict v = ss::convergence(t_, quantities(i0), i0, batches_);
+    untested_ = v.untested;
+    if (batchSeconds < minBatch_*(1 - 1e-9))
+    {
+        char buf[80];
+        std::snprintf
+        (
+            buf, sizeof(buf), "batches of %.3g s < minBatch %.3g s",
+            batchSeconds, minBatch_
+        );
+        why_ = buf;
+    }
+    else
+    {
+        why_ = v.why;
+    }
+    // the log says what holds the answer back whenever that changes (the
+    // reason up to its first number: not at every test)
+    const std::string key(why_.substr(0, why_.find_first_of("0123456789")));
+    if (!replay && !why_.empty() && key != whyLogged_)
+    {
+        Log << type() << ' ' << name() << ": not converged at t = " << t
+            << " s: " << why_.c_str() << endl;
+    }
+    whyLogged_ = key;
+    if (!why_.empty())
+    {
+        status_ = "not converged";
+    }
+    else
     {
         status_ = "converged";
         if (stopAtConvergence_)
@@ -638,6 +662,24 @@ bool Foam::functionObjects::bedStatistics::execute()
         }
     }
 
+    // The superficial velocity: the inflow of eps_f U through the boundary
+    // (alphaPhi) over the column's cross-section (the plume's tolerance)
+    if (mesh_.foundObject<surfaceScalarField>("alphaPhi"))
+    {
+        const surfaceScalarField& alphaPhi =
+            mesh_.lookupObject<surfaceScalarField>("alphaPhi");
+        scalar inflow = 0;
+        forAll(alphaPhi.boundaryField(), patchi)
+        {
+            for (const scalar f : alphaPhi.boundaryField()[patchi])
+            {
+                inflow -= min(f, scalar(0));
+            }
+        }
+        reduce(inflow, sumOp<scalar>());
+        superficialVelocity_ = inflow/area_;
+    }
+
     const scalar t = time_.value();
     t_.push_back(t);
     centreToWall_.push_back(cw);
@@ -713,6 +755,31 @@ Foam::functionObjects::bedStatistics::answer
 }
 
 
+std::vector<Foam::lsfb::steadyState::quantity>
+Foam::functionObjects::bedStatistics::quantities(const std::size_t i0) const
+{
+    namespace ss = lsfb::steadyState;
+    const double tolDP =
+        tolPressureDrop_*std::abs(ss::batchMeans(dP_, i0, batches_).mean);
+    const double tolH =
+        (!epsHeight_.empty() && epsHeight_.back() < 1)
+      ? tolPorosity_*H_.back()/(1 - epsHeight_.back())
+      : HUGE_VAL;
+    // the plume: its change across the window against the superficial
+    // velocity (a still bed's measure is noise of ~0.01 U)
+    const double tolPlume =
+        superficialVelocity_ > 0 ? tolPlume_*superficialVelocity_ : HUGE_VAL;
+    return
+    {
+        {"epsSlope", &epsSlope_, tolPorosity_, tolPorosity_},
+        {"epsHeight", &epsHeight_, tolPorosity_, tolPorosity_},
+        {"dP", &dP_, tolDP, tolDP},
+        {"bedHeight", &H_, HUGE_VAL, tolH},
+        {"plume", &plume_, -1, tolPlume}
+    };
+}
+
+
 void Foam::functionObjects::bedStatistics::logState(Ostream& os) const
 {
     namespace ss = lsfb::steadyState;
@@ -768,7 +835,22 @@ void Foam::functionObjects::bedStatistics::writeSteady() const
         << "onset       " << onset_ << nl
         << "tEnd        " << t_.back() << nl
         << "tolerances  porosity " << tolPorosity_ << " pressureDrop "
-        << tolPressureDrop_ << nl;
+        << tolPressureDrop_ << " plume " << tolPlume_ << nl
+        << "# superficial velocity [m/s] (the inflow over the column's"
+        << " cross-section; the plume's drift tolerance is tolerances/plume"
+        << " times it)" << nl
+        << "superficialVelocity " << superficialVelocity_ << nl;
+    if (!why_.empty() && status_ != "converged")
+    {
+        os  << "# what held the answer back at the last test" << nl
+            << "holdsBack   " << why_.c_str() << nl;
+    }
+    if (!untested_.empty())
+    {
+        os  << "# drift not tested (values that are not finite in the"
+            << " window: a column an older bed.dat lacks)" << nl
+            << "driftUntested " << untested_.c_str() << nl;
+    }
     const std::size_t i0 = answerStart();
     if (i0 >= t_.size())
     {
@@ -816,7 +898,8 @@ void Foam::functionObjects::bedStatistics::writeSteady() const
                 std::make_pair("bedHeight", &H_),
                 std::make_pair("epsHeight", &epsHeight_),
                 std::make_pair("epsSlope", &epsSlope_),
-                std::make_pair("dP", &dP_)
+                std::make_pair("dP", &dP_),
+                std::make_pair("plume", &plume_)
             }
         )
         {

@@ -49,7 +49,14 @@ Description
     quantity drifts less than its tolerance across the window (the alumina
     bed's eq. 37 porosity drifts by 1e-4/s, its correlation time growing
     with the window); and batches of at least minBatch seconds (an
-    oscillating bed fools tau_int alone).  steady.dat names the method used.  endTime
+    oscillating bed fools tau_int alone); and no answer drifting: the
+    straight-line change across the window of eqs. 36-37, dP and the bed
+    height within their tolerances where it is significant, and that of
+    the plume measure within tolerances/plume times the superficial
+    velocity (a growing circulation bends eq. 37 while the bed height
+    stays: the standard errors alone called such beds converged).
+    steady.dat names the method used and what held the answer back (holdsBack), and the log
+    says it whenever that changes.  endTime
     still bounds it.  A restarted run continues the series of the earlier
     output folders (every postProcessing/<name>/<time>/bed.dat, up to its
     start time).
@@ -58,7 +65,7 @@ Description
     steady.dat (the answer: means, standard errors, 95 % half-widths, the
     window, the onset and the status: converged, not converged or not
     steady) and the straight-line change of the bed height, eqs. 36-37 and
-    dP across the window (drift).  A run that is still not steady (no
+    dP and the plume across the window (drift).  A run that is still not steady (no
     onset) when it ends gets the means over its last finalWindow seconds
     instead (default 5 s, the paper's averaging, sec. 4: "the average among
     the last 5 seconds"): the status stays 'not steady', so no script
@@ -85,6 +92,8 @@ Description
                 {
                     porosity        0.003;  // SE of eqs. 36 and 37
                     pressureDrop    0.005;  // SE(dP)/dP
+                    plume           0.1;    // its change across the window
+                                            // over the superficial velocity
                 }
                 stopAtConvergence true;
                 p               p;      // kinematic or in Pa
@@ -125,6 +134,9 @@ class bedStatistics
         label batches_;
         scalar tolPorosity_;
         scalar tolPressureDrop_;
+        //- the largest change of the plume measure across the window, over
+        //  the superficial velocity
+        scalar tolPlume_;
         bool stopAtConvergence_;
         word pName_;
 
@@ -154,6 +166,12 @@ class bedStatistics
         std::vector<double> plume_;
         scalar onset_;
         word status_;
+        //- the inflow over the cross-section at the last sample [m/s]
+        scalar superficialVelocity_;
+        //- what held the answer back at the last test ("" converged), the
+        //  reason logged last (up to its first number), the quantities
+        //  whose drift could not be tested
+        std::string why_, whyLogged_, untested_;
         bool stopping_;
         bool ended_;
 
@@ -184,6 +202,13 @@ class bedStatistics
         lsfb::steadyState::estimate answer
         (
             const std::vector<double>& x,
+            const std::size_t i0
+        ) const;
+
+        //- The quantities of the answer from sample i0 and their
+        //  tolerances, as ss::convergence tests them
+        std::vector<lsfb::steadyState::quantity> quantities
+        (
             const std::size_t i0
         ) const;
 

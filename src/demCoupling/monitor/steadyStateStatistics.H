@@ -71,6 +71,8 @@ SourceFiles
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 namespace Foam
@@ -528,6 +530,114 @@ inline estimate steadyMean
     }
     b.trusted = false;
     return b;
+}
+
+
+//- One quantity of a monitor's answer and what its convergence asks of it
+struct quantity
+{
+    const char* name;
+    const std::vector<double>* x;
+    //- the largest standard error accepted (by a trusted estimate,
+    //  steadyMean); HUGE_VAL: any, as long as it is trusted; < 0: untested
+    double tolSE;
+    //- the largest straight-line change across the window accepted where
+    //  it is significant (trendless); < 0: untested.  Also the spread
+    //  tolerance of steadyMean.
+    double tolDrift;
+};
+
+
+struct verdict
+{
+    bool converged = false;
+    //- the first quantity that holds the answer back, and how
+    std::string why;
+    //- drift tests skipped: the quantities whose window holds values that
+    //  are not finite (a column an older bed.dat lacks)
+    std::string untested;
+};
+
+
+//- Has the answer over samples [from, n) converged?  Every standard error
+//  below its tolerance, each from a trusted estimate (steadyMean), and no
+//  quantity drifting beyond its tolerance across the window (trendless: a
+//  significant straight-line change larger than the tolerance).  The
+//  second test is not implied by the first: a batch-means error is small
+//  on a series that creeps steadily (the batch means of a ramp are
+//  regular), so a porosity that drifts by 3 tolerances across the window
+//  passed the first alone, and the mean of a quantity that drifts is only
+//  as good as its drift.  Quantities are tested in the given order.
+inline verdict convergence
+(
+    const std::vector<double>& t,
+    const std::vector<quantity>& qs,
+    const std::size_t from,
+    const int B
+)
+{
+    verdict v;
+    char buf[256];
+    if (from >= t.size())
+    {
+        v.why = "no window";
+        return v;
+    }
+    const double W = t.back() - t[from];
+    for (const quantity& q : qs)
+    {
+        const std::vector<double>& x = *q.x;
+        bool finite = true;
+        for (std::size_t i = from; i < x.size(); ++i)
+        {
+            finite = finite && std::isfinite(x[i]);
+        }
+        if (q.tolSE >= 0)
+        {
+            const estimate e = steadyMean(x, from, B, &t, std::max(q.tolDrift, 0.0));
+            if (!e.trusted)
+            {
+                std::snprintf
+                (
+                    buf, sizeof(buf), "%s: no trusted standard error yet (%s)",
+                    q.name, e.method
+                );
+                v.why = buf;
+                return v;
+            }
+            if (e.se > q.tolSE)
+            {
+                std::snprintf
+                (
+                    buf, sizeof(buf), "%s: standard error %.3g > %.3g",
+                    q.name, e.se, q.tolSE
+                );
+                v.why = buf;
+                return v;
+            }
+        }
+        if (q.tolDrift >= 0)
+        {
+            if (!finite)
+            {
+                v.untested += v.untested.empty() ? q.name : std::string(" ") + q.name;
+                continue;
+            }
+            if (!trendless(t, x, from, B, t975(B - 2), q.tolDrift))
+            {
+                std::snprintf
+                (
+                    buf, sizeof(buf),
+                    "%s drifts by %.3g across the window (tolerance %.3g)",
+                    q.name, trend(t, x, from, B).b*W, q.tolDrift
+                );
+                v.why = buf;
+                return v;
+            }
+        }
+    }
+    v.converged = true;
+    return v;
 }
 
 

@@ -1,0 +1,102 @@
+// Replays a bedStatistics time series (postProcessing/bedStatistics/*/bed.dat)
+// through the monitor's decisions (steadyStateStatistics.H: the onset every
+// 50 samples, then ss::convergence with the monitor's quantities) and prints
+// when it would have called the run converged, or what held it back at the
+// end.  A diagnostic: "would this run have stopped with these tolerances?"
+//
+//   replay bed.dat U_superficial [batches minAverage minBatch tolPorosity
+//          tolPressureDrop tolPlume]
+#include "steadyStateStatistics.H"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace ss = Foam::lsfb::steadyState;
+
+int main(int argc, char** argv)
+{
+    if (argc < 3)
+    {
+        std::fprintf(stderr, "usage: %s bed.dat U [B minAverage minBatch tolEps tolDP tolPlume]\n", argv[0]);
+        return 2;
+    }
+    const double U = std::atof(argv[2]);
+    const int B = argc > 3 ? std::atoi(argv[3]) : 10;
+    const double minAverage = argc > 4 ? std::atof(argv[4]) : 2;
+    const double minBatch = argc > 5 ? std::atof(argv[5]) : 1;
+    const double tolEps = argc > 6 ? std::atof(argv[6]) : 0.003;
+    const double tolDP = argc > 7 ? std::atof(argv[7]) : 0.005;
+    const double tolPlume = argc > 8 ? std::atof(argv[8]) : 0.1;
+
+    std::vector<double> t, H, eH, eS, dP, plume;
+    std::ifstream in(argv[1]);
+    std::string line;
+    while (std::getline(in, line))
+    {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream is(line);
+        std::vector<double> v;
+        std::string w;
+        while (is >> w) v.push_back(w == "nan" ? std::nan("") : std::atof(w.c_str()));
+        if (v.size() < 5) continue;
+        t.push_back(v[0]); H.push_back(v[1]); eH.push_back(v[2]);
+        eS.push_back(v[3]); dP.push_back(v[4]);
+        plume.push_back(v.size() >= 10 ? v[9] : std::nan(""));
+    }
+    const std::size_t m = 50;
+    std::string why = "never steady";
+    for (std::size_t n = m; n <= t.size(); n += m)
+    {
+        std::vector<double> tn(t.begin(), t.begin() + n), Hn(H.begin(), H.begin() + n),
+            eHn(eH.begin(), eH.begin() + n), eSn(eS.begin(), eS.begin() + n),
+            dPn(dP.begin(), dP.begin() + n), pn(plume.begin(), plume.begin() + n);
+        const double tolH = (eHn.back() < 1 && Hn.back() > 0) ? tolEps*Hn.back()/(1 - eHn.back()) : HUGE_VAL;
+        const std::size_t i0 = ss::onsetCandidate(Hn, m);
+        if (i0 >= n || !ss::trendless(tn, Hn, i0, B, ss::t975(B - 2), tolH))
+        {
+            why = "not steady";
+            continue;
+        }
+        if (tn.back() - tn[i0] < minAverage*(1 - 1e-9))
+        {
+            why = "window shorter than minAverage";
+            continue;
+        }
+        const double dt = tn[1] - tn[0];
+        const double batchSeconds = double((n - i0)/B)*dt;
+        const double tDP = tolDP*std::abs(ss::batchMeans(dPn, i0, B).mean);
+        const ss::verdict v = ss::convergence
+        (
+            tn,
+            {
+                {"epsSlope", &eSn, tolEps, tolEps},
+                {"epsHeight", &eHn, tolEps, tolEps},
+                {"dP", &dPn, tDP, tDP},
+                {"bedHeight", &Hn, HUGE_VAL, tolH},
+                {"plume", &pn, -1, U > 0 ? tolPlume*U : HUGE_VAL}
+            },
+            i0, B
+        );
+        if (batchSeconds < minBatch*(1 - 1e-9))
+        {
+            why = "batches < minBatch";
+            continue;
+        }
+        if (v.converged)
+        {
+            const ss::estimate a = ss::steadyMean(eSn, i0, B, &tn, tolEps);
+            const ss::estimate b = ss::steadyMean(eHn, i0, B, &tn, tolEps);
+            std::printf("converged at t = %.3f s (onset %.3f s): eq. 37 %.4f +- %.4f, eq. 36 %.4f +- %.4f, plume drift %.3g m/s%s\n",
+                tn.back(), tn[i0], a.mean, a.se, b.mean, b.se,
+                ss::trend(tn, pn, i0, B).b*(tn.back() - tn[i0]),
+                v.untested.empty() ? "" : (" (untested: " + v.untested + ")").c_str());
+            return 0;
+        }
+        why = v.why;
+    }
+    std::printf("not converged by t = %.3f s: %s\n", t.empty() ? 0.0 : t.back(), why.c_str());
+    return 1;
+}
