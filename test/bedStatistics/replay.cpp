@@ -46,56 +46,35 @@ int main(int argc, char** argv)
         eS.push_back(v[3]); dP.push_back(v[4]);
         plume.push_back(v.size() >= 10 ? v[9] : std::nan(""));
     }
-    const std::size_t m = 50;
-    std::string why = "never steady";
-    for (std::size_t n = m; n <= t.size(); n += m)
+    ss::monitorSettings c;
+    c.batches = B;
+    c.minAverage = minAverage;
+    c.minBatch = minBatch;
+    c.tolPorosity = tolEps;
+    c.tolPressureDrop = tolDP;
+    c.tolPlume = tolPlume;
+    const double dt = t.size() > 1 ? t[1] - t[0] : 0;
+    std::string why = "no samples";
+    for (std::size_t n = 50; n <= t.size(); n += 50)
     {
-        std::vector<double> tn(t.begin(), t.begin() + n), Hn(H.begin(), H.begin() + n),
+        // the series as the monitor had them at its n-th sample
+        const std::vector<double> tn(t.begin(), t.begin() + n), Hn(H.begin(), H.begin() + n),
             eHn(eH.begin(), eH.begin() + n), eSn(eS.begin(), eS.begin() + n),
             dPn(dP.begin(), dP.begin() + n), pn(plume.begin(), plume.begin() + n);
-        const double tolH = (eHn.back() < 1 && Hn.back() > 0) ? tolEps*Hn.back()/(1 - eHn.back()) : HUGE_VAL;
-        const std::size_t i0 = ss::onsetCandidate(Hn, m);
-        if (i0 >= n || !ss::trendless(tn, Hn, i0, B, ss::t975(B - 2), tolH))
+        const ss::bedSeries s{&tn, &Hn, &eHn, &eSn, &dPn, &pn};
+        const ss::monitorState st = ss::monitorTest(s, c, U, dt);
+        if (st.averaging && st.v.converged)
         {
-            why = "not steady";
-            continue;
-        }
-        if (tn.back() - tn[i0] < minAverage*(1 - 1e-9))
-        {
-            why = "window shorter than minAverage";
-            continue;
-        }
-        const double dt = tn[1] - tn[0];
-        const double batchSeconds = double((n - i0)/B)*dt;
-        const double tDP = tolDP*std::abs(ss::batchMeans(dPn, i0, B).mean);
-        const ss::verdict v = ss::convergence
-        (
-            tn,
-            {
-                {"epsSlope", &eSn, tolEps, tolEps},
-                {"epsHeight", &eHn, tolEps, tolEps},
-                {"dP", &dPn, tDP, tDP},
-                {"bedHeight", &Hn, HUGE_VAL, tolH},
-                {"plume", &pn, -1, U > 0 ? tolPlume*U : HUGE_VAL}
-            },
-            i0, B
-        );
-        if (batchSeconds < minBatch*(1 - 1e-9))
-        {
-            why = "batches < minBatch";
-            continue;
-        }
-        if (v.converged)
-        {
+            const std::size_t i0 = st.onset;
             const ss::estimate a = ss::steadyMean(eSn, i0, B, &tn, tolEps);
             const ss::estimate b = ss::steadyMean(eHn, i0, B, &tn, tolEps);
             std::printf("converged at t = %.3f s (onset %.3f s): eq. 37 %.4f +- %.4f, eq. 36 %.4f +- %.4f, plume drift %.3g m/s%s\n",
                 tn.back(), tn[i0], a.mean, a.se, b.mean, b.se,
                 ss::trend(tn, pn, i0, B).b*(tn.back() - tn[i0]),
-                v.untested.empty() ? "" : (" (untested: " + v.untested + ")").c_str());
+                st.v.untested.empty() ? "" : (" (untested: " + st.v.untested + ")").c_str());
             return 0;
         }
-        why = v.why;
+        why = st.v.why;
     }
     std::printf("not converged by t = %.3f s: %s\n", t.empty() ? 0.0 : t.back(), why.c_str());
     return 1;

@@ -371,33 +371,25 @@ void Foam::functionObjects::bedStatistics::readPrevious()
 void Foam::functionObjects::bedStatistics::update(const bool replay)
 {
     // Tested every 50 samples (the batch of the onset rule)
-    const std::size_t m = 50;
-    if (t_.size() % m != 0)
+    if (t_.size() % 50 != 0)
     {
         return;
     }
     namespace ss = lsfb::steadyState;
     const double t = t_.back();
-    const scalar H = H_.back();
-    const scalar epsH = epsHeight_.back();
 
-    // Onset: the end of the transient of the bed height (MSER), provided the
-    // window from it on has no significant trend: a slow drift has none
+    // The decision (ss::monitorTest, shared with test/bedStatistics/replay):
+    // the onset, the end of the bed height's transient with no trend
+    // since, then after minAverage convergence: every standard error below
+    // its tolerance from a trusted estimate, no answer drifting beyond its
+    // tolerance across the window, no one-sided plume growing by more than
+    // tolerances/plume of the superficial velocity (Beetstra's alumina bed
+    // at 60 L/min: a plume growing to 11 cm/s bent eq. 37 by 0.009 in a
+    // window whose bed height was steady), batches of >= minBatch seconds
     const word before(status_);
-    // (or the series' middle where MSER's minimum lies at its boundary:
-    // ss::onsetCandidate)
-    const std::size_t i0 = ss::onsetCandidate(H_, m);
-    // the height change that moves eq. 36 by the porosity tolerance
-    const scalar tolH =
-        (epsH < 1 && H > 0) ? tolPorosity_*H/(1 - epsH) : GREAT;
-    if
-    (
-        i0 >= t_.size()
-     || !ss::trendless
-        (
-            t_, H_, i0, batches_, ss::t975(batches_ - 2), tolH
-        )
-    )
+    const ss::monitorState st =
+        ss::monitorTest(series(), settings(), superficialVelocity_, time_.deltaTValue());
+    if (!st.steady)
     {
         if (onset_ >= 0 && !replay)
         {
@@ -410,7 +402,7 @@ void Foam::functionObjects::bedStatistics::update(const bool replay)
         return;
     }
     const scalar onsetBefore = onset_;
-    onset_ = t_[i0];
+    onset_ = t_[st.onset];
     if (status_ == "not steady")
     {
         status_ = "not converged";
@@ -421,45 +413,17 @@ void Foam::functionObjects::bedStatistics::update(const bool replay)
             << onset_ << " s (end of the bed height's transient, MSER;"
             << " no trend since)" << endl;
     }
-    if (replay || stopping_ || t - onset_ < minAverage_*(1 - 1e-9))
+    if (replay || stopping_ || !st.averaging)
     {
         return;
     }
 
-    // Convergence (ss::convergence): every standard error below its
-    // tolerance, each from an estimate that is trusted by its own rule
-    // (steadyMean: batch means of batches >= 5 tau_int, else the
-    // correlation time once the window holds >= 10 tau_int, else the spread
-    // where the quantity drifts less than its tolerance), no answer
-    // drifting beyond its tolerance across the window, no one-sided plume
-    // growing by more than tolerances/plume of the superficial velocity
-    // (Beetstra's alumina bed at 60 L/min: a plume growing to 11 cm/s
-    // bent eq. 37 by 0.009 in a window whose bed height was steady), and
-    // batches of at least minBatch seconds: a bed that oscillates (the half
-    // alumina bed: ~0.55 s) has a small tau_int, its autocorrelation nearly
-    // summing to zero, while batches shorter than a few periods alternate.
-    const std::size_t mb = (t_.size() - i0)/std::size_t(batches_);
-    const scalar batchSeconds = mb*time_.deltaTValue();
-    const ss::verdict v = ss::convergence(t_, quantities(i0), i0, batches_);
-    untested_ = v.untested;
-    if (batchSeconds < minBatch_*(1 - 1e-9))
-    {
-        char buf[80];
-        std::snprintf
-        (
-            buf, sizeof(buf), "batches of %.3g s < minBatch %.3g s",
-            batchSeconds, minBatch_
-        );
-        why_ = buf;
-    }
-    else
-    {
-        why_ = v.why;
-    }
+    untested_ = st.v.untested;
+    why_ = st.v.converged ? "" : st.v.why;
     // the log says what holds the answer back whenever that changes (the
     // reason up to its first number: not at every test)
     const std::string key(why_.substr(0, why_.find_first_of("0123456789")));
-    if (!replay && !why_.empty() && key != whyLogged_)
+    if (!why_.empty() && key != whyLogged_)
     {
         Log << type() << ' ' << name() << ": not converged at t = " << t
             << " s: " << why_.c_str() << endl;
@@ -490,6 +454,27 @@ void Foam::functionObjects::bedStatistics::update(const bool replay)
             runTime.writeOnce();
         }
     }
+}
+
+
+Foam::lsfb::steadyState::monitorSettings
+Foam::functionObjects::bedStatistics::settings() const
+{
+    lsfb::steadyState::monitorSettings c;
+    c.batches = batches_;
+    c.minAverage = minAverage_;
+    c.minBatch = minBatch_;
+    c.tolPorosity = tolPorosity_;
+    c.tolPressureDrop = tolPressureDrop_;
+    c.tolPlume = tolPlume_;
+    return c;
+}
+
+
+Foam::lsfb::steadyState::bedSeries
+Foam::functionObjects::bedStatistics::series() const
+{
+    return {&t_, &H_, &epsHeight_, &epsSlope_, &dP_, &plume_};
 }
 
 
@@ -734,49 +719,22 @@ Foam::functionObjects::bedStatistics::answer
 ) const
 {
     namespace ss = lsfb::steadyState;
-    // the quantity's tolerance: porosity, pressure drop relative to its
-    // mean, and for the bed height the change that moves eq. 36 by the
-    // porosity tolerance; the centre/wall ratio has none (never trusted by
-    // its spread, not part of the convergence)
-    scalar tol = 0;
-    if (&x == &epsSlope_ || &x == &epsHeight_)
+    // the quantity's tolerance as the convergence test has it
+    // (ss::monitorQuantities); the other series (centre/wall, loads) have
+    // none: never trusted by their spread, not part of the convergence
+    double tol = 0;
+    for
+    (
+        const ss::quantity& q
+      : ss::monitorQuantities(series(), i0, settings(), superficialVelocity_)
+    )
     {
-        tol = tolPorosity_;
-    }
-    else if (&x == &dP_)
-    {
-        tol = tolPressureDrop_*std::abs(ss::batchMeans(x, i0, batches_).mean);
-    }
-    else if (&x == &H_ && !epsHeight_.empty() && epsHeight_.back() < 1)
-    {
-        tol = tolPorosity_*H_.back()/(1 - epsHeight_.back());
+        if (q.x == &x && q.tolSE >= 0)
+        {
+            tol = q.tolDrift;
+        }
     }
     return ss::steadyMean(x, i0, batches_, &t_, tol);
-}
-
-
-std::vector<Foam::lsfb::steadyState::quantity>
-Foam::functionObjects::bedStatistics::quantities(const std::size_t i0) const
-{
-    namespace ss = lsfb::steadyState;
-    const double tolDP =
-        tolPressureDrop_*std::abs(ss::batchMeans(dP_, i0, batches_).mean);
-    const double tolH =
-        (!epsHeight_.empty() && epsHeight_.back() < 1)
-      ? tolPorosity_*H_.back()/(1 - epsHeight_.back())
-      : HUGE_VAL;
-    // the plume: its change across the window against the superficial
-    // velocity (a still bed's measure is noise of ~0.01 U)
-    const double tolPlume =
-        superficialVelocity_ > 0 ? tolPlume_*superficialVelocity_ : HUGE_VAL;
-    return
-    {
-        {"epsSlope", &epsSlope_, tolPorosity_, tolPorosity_},
-        {"epsHeight", &epsHeight_, tolPorosity_, tolPorosity_},
-        {"dP", &dP_, tolDP, tolDP},
-        {"bedHeight", &H_, HUGE_VAL, tolH},
-        {"plume", &plume_, -1, tolPlume}
-    };
 }
 
 

@@ -205,12 +205,9 @@ class bedStatistics
             const std::size_t i0
         ) const;
 
-        //- The quantities of the answer from sample i0 and their
-        //  tolerances, as ss::convergence tests them
-        std::vector<lsfb::steadyState::quantity> quantities
-        (
-            const std::size_t i0
-        ) const;
+        //- The monitor's settings and series as ss::monitorTest takes them
+        lsfb::steadyState::monitorSettings settings() const;
+        lsfb::steadyState::bedSeries series() const;
 
 public:
 

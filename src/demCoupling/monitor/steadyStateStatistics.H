@@ -641,6 +641,139 @@ inline verdict convergence
 }
 
 
+//- The bedStatistics monitor's settings (its dictionary's entries)
+struct monitorSettings
+{
+    int batches = 10;
+    double minAverage = 2;          // [s]
+    double minBatch = 1;            // [s]
+    double tolPorosity = 0.003;
+    double tolPressureDrop = 0.005; // relative
+    double tolPlume = 0.1;          // of the superficial velocity
+};
+
+
+//- The series of bed.dat the monitor decides on (same length each)
+struct bedSeries
+{
+    const std::vector<double>* t;
+    const std::vector<double>* H;           // bed height [m]
+    const std::vector<double>* epsHeight;   // eq. 36
+    const std::vector<double>* epsSlope;    // eq. 37
+    const std::vector<double>* dP;          // [Pa]
+    const std::vector<double>* plume;       // m = 1 mode of vz [m/s]
+};
+
+
+//- The quantities of the monitor's answer from sample i0 with their
+//  tolerances: porosity; pressure drop relative to its mean; for the bed
+//  height the change that moves eq. 36 by the porosity tolerance; the
+//  plume's change against tolPlume times the superficial velocity U (a
+//  still bed's measure is noise of ~0.01 U)
+inline std::vector<quantity> monitorQuantities
+(
+    const bedSeries& s,
+    const std::size_t i0,
+    const monitorSettings& c,
+    const double U
+)
+{
+    const double tolDP =
+        c.tolPressureDrop*std::abs(batchMeans(*s.dP, i0, c.batches).mean);
+    const double eH = s.epsHeight->empty() ? 1 : s.epsHeight->back();
+    const double tolH =
+        (eH < 1 && !s.H->empty() && s.H->back() > 0)
+      ? c.tolPorosity*s.H->back()/(1 - eH)
+      : HUGE_VAL;
+    return
+    {
+        {"epsSlope", s.epsSlope, c.tolPorosity, c.tolPorosity},
+        {"epsHeight", s.epsHeight, c.tolPorosity, c.tolPorosity},
+        {"dP", s.dP, tolDP, tolDP},
+        {"bedHeight", s.H, HUGE_VAL, tolH},
+        {"plume", s.plume, -1, U > 0 ? c.tolPlume*U : HUGE_VAL}
+    };
+}
+
+
+//- The monitor's state after the series' newest sample (tested every 50)
+struct monitorState
+{
+    //- the onset's sample; the series' size where the bed is not steady
+    std::size_t onset = 0;
+    bool steady = false;
+    //- the window is at least minAverage long (convergence was tested)
+    bool averaging = false;
+    //- converged, or what holds the answer back
+    verdict v;
+};
+
+
+//- The bedStatistics monitor's decision on the series as they stand
+//  (the function object and the replay of a bed.dat share it):
+//  - onset: the end of the bed height's transient (onsetCandidate: MSER
+//    on batches of 50 samples, or the middle where MSER's minimum lies at
+//    its boundary), accepted where the window from it on has no trend in
+//    the bed height beyond the change that moves eq. 36 by the porosity
+//    tolerance (trendless);
+//  - after minAverage seconds of window: convergence (every standard error
+//    trusted and below its tolerance, no answer drifting and no plume
+//    growing beyond their tolerances) with batches of at least minBatch
+//    seconds (dt: the sample interval): a bed that oscillates (the half
+//    alumina bed: ~0.55 s) has a small tau_int, its autocorrelation nearly
+//    summing to zero, while batches shorter than a few periods alternate.
+inline monitorState monitorTest
+(
+    const bedSeries& s,
+    const monitorSettings& c,
+    const double U,
+    const double dt
+)
+{
+    monitorState st;
+    const std::vector<double>& t = *s.t;
+    const std::size_t n = t.size();
+    const int B = c.batches;
+    st.onset = n;
+    if (n == 0)
+    {
+        st.v.why = "no samples";
+        return st;
+    }
+    const std::size_t i0 = onsetCandidate(*s.H, 50);
+    const double eH = s.epsHeight->back(), H = s.H->back();
+    const double tolH =
+        (eH < 1 && H > 0) ? c.tolPorosity*H/(1 - eH) : HUGE_VAL;
+    if (i0 >= n || !trendless(t, *s.H, i0, B, t975(B - 2), tolH))
+    {
+        st.v.why = "the bed height is not steady (transient or drift)";
+        return st;
+    }
+    st.onset = i0;
+    st.steady = true;
+    if (t.back() - t[i0] < c.minAverage*(1 - 1e-9))
+    {
+        st.v.why = "the window is shorter than minAverage";
+        return st;
+    }
+    st.averaging = true;
+    st.v = convergence(t, monitorQuantities(s, i0, c, U), i0, B);
+    const double batchSeconds = double((n - i0)/std::size_t(B))*dt;
+    if (batchSeconds < c.minBatch*(1 - 1e-9))
+    {
+        char buf[80];
+        std::snprintf
+        (
+            buf, sizeof(buf), "batches of %.3g s < minBatch %.3g s",
+            batchSeconds, c.minBatch
+        );
+        st.v.converged = false;
+        st.v.why = buf;
+    }
+    return st;
+}
+
+
 //- First sample index at or after time t0 (t sorted)
 inline std::size_t indexAt(const std::vector<double>& t, const double t0)
 {
