@@ -51,7 +51,7 @@ Description
     with the window); and batches of at least minBatch seconds (an
     oscillating bed fools tau_int alone); and no answer drifting: the
     straight-line change across the window of eqs. 36-37, dP and the bed
-    height within their tolerances where it is significant, and that of
+    height within their tolerances (the fitted change itself), and that of
     the plume measure within tolerances/plume times the superficial
     velocity (a growing circulation bends eq. 37 while the bed height
     stays: the standard errors alone called such beds converged).

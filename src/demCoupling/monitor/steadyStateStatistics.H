@@ -541,9 +541,8 @@ struct quantity
     //- the largest standard error accepted (by a trusted estimate,
     //  steadyMean); HUGE_VAL: any, as long as it is trusted; < 0: untested
     double tolSE;
-    //- the largest straight-line change across the window accepted where
-    //  it is significant (trendless); < 0: untested.  Also the spread
-    //  tolerance of steadyMean.
+    //- the largest straight-line change across the window accepted
+    //  (|b W|); < 0: untested.  Also the spread tolerance of steadyMean.
     double tolDrift;
 };
 
@@ -561,8 +560,11 @@ struct verdict
 
 //- Has the answer over samples [from, n) converged?  Every standard error
 //  below its tolerance, each from a trusted estimate (steadyMean), and no
-//  quantity drifting beyond its tolerance across the window (trendless: a
-//  significant straight-line change larger than the tolerance).  The
+//  quantity drifting beyond its tolerance across the window (the change
+//  of its least-squares line across the window, |b W| <= tolDrift, however
+//  noisy: a quantity whose line moves by more than the tolerance is not
+//  settled at that tolerance, significant or not; the window grows until
+//  the noise in b W falls below it).  The
 //  second test is not implied by the first: a batch-means error is small
 //  on a series that creeps steadily (the batch means of a ramp are
 //  regular), so a porosity that drifts by 3 tolerances across the window
@@ -623,13 +625,18 @@ inline verdict convergence
                 v.untested += v.untested.empty() ? q.name : std::string(" ") + q.name;
                 continue;
             }
-            if (!trendless(t, x, from, B, t975(B - 2), q.tolDrift))
+            // the straight line's change itself within the tolerance, not
+            // only "not significantly beyond it": with 5 batches a plume
+            // growing by 7 tolerances passed as noise (Beetstra's alumina
+            // bed at 75 L/min)
+            const double drift = trend(t, x, from, B).b*W;
+            if (!(std::abs(drift) <= q.tolDrift))
             {
                 std::snprintf
                 (
                     buf, sizeof(buf),
                     "%s drifts by %.3g across the window (tolerance %.3g)",
-                    q.name, trend(t, x, from, B).b*W, q.tolDrift
+                    q.name, drift, q.tolDrift
                 );
                 v.why = buf;
                 return v;
