@@ -51,13 +51,7 @@ Foam::functionObjects::bedStatistics::bedStatistics
     floor_(-GREAT),
     dz_(0.01),
     percentile_(99),
-    minAverage_(2),
-    minBatch_(1),
     finalWindow_(5),
-    batches_(10),
-    tolPorosity_(0.003),
-    tolPressureDrop_(0.005),
-    tolPlume_(0.1),
     stopAtConvergence_(true),
     pName_("p"),
     geometryDone_(false),
@@ -98,18 +92,18 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
     floor_ = dict.getOrDefault<scalar>("floor", -GREAT);
     dz_ = dict.getOrDefault<scalar>("sliceThickness", 0.01);
     percentile_ = dict.getOrDefault<scalar>("percentile", 99);
-    minAverage_ = dict.getOrDefault<scalar>("minAverage", 2);
-    minBatch_ = dict.getOrDefault<scalar>("minBatch", 1);
+    settings_.minAverage = dict.getOrDefault<scalar>("minAverage", 2);
+    settings_.minBatch = dict.getOrDefault<scalar>("minBatch", 1);
     finalWindow_ = dict.getOrDefault<scalar>("finalWindow", 5);
-    batches_ = dict.getOrDefault<label>("batches", 10);
+    settings_.batches = dict.getOrDefault<label>("batches", 10);
     stopAtConvergence_ = dict.getOrDefault<bool>("stopAtConvergence", true);
     pName_ = dict.getOrDefault<word>("p", "p");
     if (const dictionary* td = dict.findDict("tolerances"))
     {
         lsfb::checkKeywords(*td, {"porosity", "pressureDrop", "plume"});
-        tolPorosity_ = td->getOrDefault<scalar>("porosity", 0.003);
-        tolPressureDrop_ = td->getOrDefault<scalar>("pressureDrop", 0.005);
-        tolPlume_ = td->getOrDefault<scalar>("plume", 0.1);
+        settings_.tolPorosity = td->getOrDefault<scalar>("porosity", 0.003);
+        settings_.tolPressureDrop = td->getOrDefault<scalar>("pressureDrop", 0.005);
+        settings_.tolPlume = td->getOrDefault<scalar>("plume", 0.1);
     }
 
     auto positive = [&](const char* key, const scalar v)
@@ -122,23 +116,23 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
         }
     };
     positive("sliceThickness", dz_);
-    positive("minAverage", minAverage_);
-    positive("minBatch", minBatch_);
+    positive("minAverage", settings_.minAverage);
+    positive("minBatch", settings_.minBatch);
     positive("finalWindow", finalWindow_);
-    positive("tolerances/porosity", tolPorosity_);
-    positive("tolerances/pressureDrop", tolPressureDrop_);
-    positive("tolerances/plume", tolPlume_);
+    positive("tolerances/porosity", settings_.tolPorosity);
+    positive("tolerances/pressureDrop", settings_.tolPressureDrop);
+    positive("tolerances/plume", settings_.tolPlume);
     if (percentile_ <= 0 || percentile_ > 100)
     {
         FatalIOErrorInFunction(dict)
             << "bedStatistics '" << name() << "': 'percentile' must be in"
             << " (0, 100], got " << percentile_ << exit(FatalIOError);
     }
-    if (batches_ < 2 || batches_ > 30)
+    if (settings_.batches < 2 || settings_.batches > 30)
     {
         FatalIOErrorInFunction(dict)
             << "bedStatistics '" << name() << "': 'batches' must be in"
-            << " [2, 30], got " << batches_ << exit(FatalIOError);
+            << " [2, 30], got " << settings_.batches << exit(FatalIOError);
     }
     return true;
 }
@@ -457,20 +451,6 @@ void Foam::functionObjects::bedStatistics::update(const bool replay)
 }
 
 
-Foam::lsfb::steadyState::monitorSettings
-Foam::functionObjects::bedStatistics::settings() const
-{
-    lsfb::steadyState::monitorSettings c;
-    c.batches = batches_;
-    c.minAverage = minAverage_;
-    c.minBatch = minBatch_;
-    c.tolPorosity = tolPorosity_;
-    c.tolPressureDrop = tolPressureDrop_;
-    c.tolPlume = tolPlume_;
-    return c;
-}
-
-
 Foam::lsfb::steadyState::bedSeries
 Foam::functionObjects::bedStatistics::series() const
 {
@@ -734,7 +714,7 @@ Foam::functionObjects::bedStatistics::answer
             tol = q.tolDrift;
         }
     }
-    return ss::steadyMean(x, i0, batches_, &t_, tol);
+    return ss::steadyMean(x, i0, settings_.batches, &t_, tol);
 }
 
 
@@ -755,7 +735,7 @@ void Foam::functionObjects::bedStatistics::logState(Ostream& os) const
     {
         os  << "its last " << finalWindow_ << " s (finalWindow; the bed"
             << " height moved by "
-            << ss::trend(t_, H_, i0, batches_).b*(t_.back() - t_[i0])
+            << ss::trend(t_, H_, i0, settings_.batches).b*(t_.back() - t_[i0])
             << " m across them)," << nl;
     }
     os  << "averaged over [" << t_[i0] << ", " << t_.back() << "] s:" << nl
@@ -781,7 +761,7 @@ void Foam::functionObjects::bedStatistics::writeSteady() const
         << " of 50 samples, White 1997), the window from it having no trend"
         << " (|b W| <= max(t SE(b) W, tol_H), t = t(0.975, B - 2), tol_H ="
         << " tol_eps H/(1 - eps))" << nl
-        << "# means from the onset on; standard errors by " << batches_
+        << "# means from the onset on; standard errors by " << settings_.batches
         << " batch means (halfWidth95 = t(0.975, B-1) SE) where every batch"
         << " holds >= 5 tau_int, else from the integrated autocorrelation"
         << " time over the window, SE^2 = 2 tau_u var/n with tau_u = tau_int"
@@ -792,8 +772,8 @@ void Foam::functionObjects::bedStatistics::writeSteady() const
         << "status      " << status_ << nl
         << "onset       " << onset_ << nl
         << "tEnd        " << t_.back() << nl
-        << "tolerances  porosity " << tolPorosity_ << " pressureDrop "
-        << tolPressureDrop_ << " plume " << tolPlume_ << nl
+        << "tolerances  porosity " << settings_.tolPorosity << " pressureDrop "
+        << settings_.tolPressureDrop << " plume " << settings_.tolPlume << nl
         << "# superficial velocity [m/s] (the inflow over the column's"
         << " cross-section; the plume's drift tolerance is tolerances/plume"
         << " times it)" << nl
@@ -861,7 +841,7 @@ void Foam::functionObjects::bedStatistics::writeSteady() const
             }
         )
         {
-            os  << ' ' << q.first << ' ' << ss::trend(t_, *q.second, i0, batches_).b*W;
+            os  << ' ' << q.first << ' ' << ss::trend(t_, *q.second, i0, settings_.batches).b*W;
         }
         os  << nl;
     }

@@ -128,15 +128,10 @@ class bedStatistics
         scalar floor_;
         scalar dz_;
         scalar percentile_;
-        scalar minAverage_;
-        scalar minBatch_;
         scalar finalWindow_;
-        label batches_;
-        scalar tolPorosity_;
-        scalar tolPressureDrop_;
-        //- the largest change of the plume measure across the window, over
-        //  the superficial velocity
-        scalar tolPlume_;
+        //- batches, minAverage, minBatch and the tolerances (porosity,
+        //  pressure drop, the plume's change over the superficial velocity)
+        lsfb::steadyState::monitorSettings settings_;
         bool stopAtConvergence_;
         word pName_;
 
@@ -206,7 +201,10 @@ class bedStatistics
         ) const;
 
         //- The monitor's settings and series as ss::monitorTest takes them
-        lsfb::steadyState::monitorSettings settings() const;
+        const lsfb::steadyState::monitorSettings& settings() const
+        {
+            return settings_;
+        }
         lsfb::steadyState::bedSeries series() const;
 
 public:
