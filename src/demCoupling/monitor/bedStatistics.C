@@ -164,16 +164,32 @@ void Foam::functionObjects::bedStatistics::buildGeometry()
     // Cross-section of a prismatic column: its volume over its height
     area_ = gSum(V)/height;
 
-    // Slices of dz from one slice below the floor (the particle-free
-    // calming zone, where p is the bed's inlet pressure) up to the top
-    scalar zLow = floor_ - dz_;
+    // Slices of dz from the floor up to the top, and one below the floor
+    // (the particle-free calming zone, where p is the bed's inlet pressure),
+    // widened until it holds a cell centre (a coarse mesh's layers may be
+    // taller than dz)
+    scalar dzBelow = dz_;
     firstSlice_ = 1;
-    if (zLow < bb.min().z() - SMALL)
+    if (floor_ - dz_ < bb.min().z() - SMALL)
     {
-        zLow = floor_;
         firstSlice_ = 0;
     }
-    nSlices_ = label(std::floor((bb.max().z() - zLow)/dz_ + 1e-9));
+    else
+    {
+        for (;;)
+        {
+            scalar v = 0;
+            forAll(C, i)
+            {
+                if (C[i].z() >= floor_ - dzBelow && C[i].z() < floor_) v += V[i];
+            }
+            reduce(v, sumOp<scalar>());
+            if (v > 0 || floor_ - 2*dzBelow < bb.min().z() - SMALL) break;
+            dzBelow *= 2;
+        }
+    }
+    nSlices_ =
+        firstSlice_ + label(std::floor((bb.max().z() - floor_)/dz_ + 1e-9));
     if (nSlices_ < firstSlice_ + 3)
     {
         FatalErrorInFunction
@@ -186,7 +202,11 @@ void Foam::functionObjects::bedStatistics::buildGeometry()
     sliceZ_.setSize(nSlices_, Zero);
     forAll(C, i)
     {
-        const label s = label(std::floor((C[i].z() - zLow)/dz_));
+        const scalar z = C[i].z();
+        const label s =
+            z < floor_
+          ? ((firstSlice_ == 1 && z >= floor_ - dzBelow) ? 0 : -1)
+          : firstSlice_ + label(std::floor((z - floor_)/dz_));
         sliceOfCell_[i] = (s >= 0 && s < nSlices_) ? s : -1;
         if (sliceOfCell_[i] >= 0)
         {
@@ -198,6 +218,52 @@ void Foam::functionObjects::bedStatistics::buildGeometry()
     Pstream::listCombineScatter(sliceV_);
     Pstream::listCombineGather(sliceZ_, plusEqOp<scalar>());
     Pstream::listCombineScatter(sliceZ_);
+    // On cells taller than the slices (a coarse mesh: 12.5 mm layers on
+    // 1 cm slices) some slices hold no cell centre and so no pressure: they
+    // are dropped, the others keeping their order, so that eq. (37) fits
+    // and dP differences only slices that sample the field
+    {
+        labelList newIndex(nSlices_, -1);
+        label nKept = 0, nBelow = 0;
+        forAll(sliceV_, s)
+        {
+            if (sliceV_[s] > 0)
+            {
+                newIndex[s] = nKept++;
+                if (s < firstSlice_) ++nBelow;
+            }
+        }
+        if (nKept < nSlices_)
+        {
+            forAll(sliceOfCell_, i)
+            {
+                if (sliceOfCell_[i] >= 0)
+                {
+                    sliceOfCell_[i] = newIndex[sliceOfCell_[i]];
+                }
+            }
+            scalarField keptV(nKept), keptZ(nKept);
+            forAll(sliceV_, s)
+            {
+                if (newIndex[s] >= 0)
+                {
+                    keptV[newIndex[s]] = sliceV_[s];
+                    keptZ[newIndex[s]] = sliceZ_[s];
+                }
+            }
+            sliceV_.transfer(keptV);
+            sliceZ_.transfer(keptZ);
+            nSlices_ = nKept;
+            firstSlice_ = nBelow;
+            if (nSlices_ < firstSlice_ + 3)
+            {
+                FatalErrorInFunction
+                    << "bedStatistics '" << name() << "': only " << nSlices_
+                    << " slices of " << dz_ << " m hold a cell centre"
+                    << exit(FatalError);
+            }
+        }
+    }
     // Each slice's pressure sits at its cells' mean height (1 cm slices on
     // 8.33 mm cells hold one or two cell layers): fit against that
     forAll(sliceZ_, s)
@@ -205,7 +271,7 @@ void Foam::functionObjects::bedStatistics::buildGeometry()
         sliceZ_[s] =
             sliceV_[s] > 0
           ? sliceZ_[s]/sliceV_[s]
-          : zLow + (s + 0.5)*dz_;
+          : floor_ + (s - firstSlice_ + 0.5)*dz_;
     }
 
     // Fig. 4's channelling measure: cells within 0.4 R of the axis and the
