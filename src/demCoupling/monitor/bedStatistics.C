@@ -265,14 +265,9 @@ void Foam::functionObjects::bedStatistics::buildGeometry()
         }
     }
     // Each slice's pressure sits at its cells' mean height (1 cm slices on
-    // 8.33 mm cells hold one or two cell layers): fit against that
-    forAll(sliceZ_, s)
-    {
-        sliceZ_[s] =
-            sliceV_[s] > 0
-          ? sliceZ_[s]/sliceV_[s]
-          : floor_ + (s - firstSlice_ + 0.5)*dz_;
-    }
+    // 8.33 mm cells hold one or two cell layers): fit against that (every
+    // slice kept holds a cell)
+    sliceZ_ /= sliceV_;
 
     // Fig. 4's channelling measure: cells within 0.4 R of the axis and the
     // cells on the wall patches (as bin/lsfbBedProfiles)
@@ -571,7 +566,7 @@ bool Foam::functionObjects::bedStatistics::execute()
     Pstream::listCombineScatter(pz);
     forAll(pz, s)
     {
-        pz[s] = sliceV_[s] > 0 ? pScale*pz[s]/sliceV_[s] : 0;
+        pz[s] = pScale*pz[s]/sliceV_[s];
     }
 
     const scalar dP35 = M*(rhoP - rhoF)*g/(rhoP*area_);
