@@ -55,6 +55,7 @@ int main(int argc, char** argv)
     c.tolPlume = tolPlume;
     const double dt = t.size() > 1 ? t[1] - t[0] : 0;
     std::string why = "no samples";
+    std::size_t kept = std::size_t(-1);     // the onset of the previous test, as the monitor keeps it
     for (std::size_t n = 50; n <= t.size(); n += 50)
     {
         // the series as the monitor had them at its n-th sample
@@ -62,7 +63,8 @@ int main(int argc, char** argv)
             eHn(eH.begin(), eH.begin() + n), eSn(eS.begin(), eS.begin() + n),
             dPn(dP.begin(), dP.begin() + n), pn(plume.begin(), plume.begin() + n);
         const ss::bedSeries s{&tn, &Hn, &eHn, &eSn, &dPn, &pn};
-        const ss::monitorState st = ss::monitorTest(s, c, U, dt);
+        const ss::monitorState st = ss::monitorTest(s, c, U, dt, kept);
+        kept = st.steady ? st.onset : std::size_t(-1);
         if (st.averaging && st.v.converged)
         {
             const std::size_t i0 = st.onset;

@@ -19,6 +19,8 @@
 //     in ~95 % of the seeds it accepts;
 //   - a slow drift below the tolerance is bounded by the spread, one above
 //     it is not;
+//   - on a series stationary from its start (a seeded run) the onset, once
+//     accepted and kept, never moves later, and a drift still undoes it;
 //   - a series with NaN has no answer and raises no floating-point trap;
 //   - the convergence verdict: a window whose standard errors are all
 //     small is refused where one quantity ramps by several tolerances
@@ -262,6 +264,83 @@ int main()
         check(mserNone, "frozen creep: MSER alone finds no onset (1: none)", mserNone ? 1 : 0, 1, 1);
         check(accepted, "frozen creep: the middle accepted as onset [s]", accepted ? t[i0] : -1,
               9.9, 10.1);
+    }
+
+    // 5d. A run seeded from a converged state (the paper-settings checks): the
+    //     bed height stationary from the first sample (AR(1), phi 0.98, sd
+    //     0.3 mm, far inside the tolerance of 5.5 mm), 0-12 s at dt 2e-3 s,
+    //     tested by monitorTest every 50 samples as the monitor does, the
+    //     previous test's onset kept.  Once accepted the onset must never move
+    //     later (each later move restarts the window the batches count), while
+    //     MSER's own candidate, without the kept onset, does move later in
+    //     some seeds (the check means something); the kept onset is never
+    //     steady where the candidate alone is not; and a drift that starts at
+    //     12 s (the height falling 2 mm/s for 4 s, eq. 36 with it: 3.6
+    //     tolerances) holds back the answer at 16 s, with the kept onset's
+    //     long window as without it.
+    {
+        std::mt19937_64 rng(41);
+        const int seeds = 20;
+        const double dt = 2e-3;
+        ss::monitorSettings c;
+        c.batches = 5;
+        c.tolPorosity = 0.003;
+        int keptLater = 0, candidateLater = 0, drifted = 0, driftedFree = 0, neverSteady = 0,
+            morePermissive = 0, keptSlower = 0;
+        double saved = 0;
+        for (int k = 0; k < seeds; ++k)
+        {
+            const auto noise = ar1(rng, 8000, 0.0, 0.98, 3e-4);
+            std::vector<double> t(noise.size()), H(noise.size()), eH(noise.size(), 0.56),
+                eS(noise.size(), 0.55), dP(noise.size(), 3600.0), pl(noise.size(), 1e-3);
+            for (std::size_t i = 0; i < noise.size(); ++i)
+            {
+                t[i] = dt*(i + 1);
+                H[i] = 0.32 - (t[i] > 12 ? 2e-3*(t[i] - 12) : 0) + noise[i];
+                eH[i] = 1 - 0.44*0.32/H[i];         // eq. 36: the same particles in H
+            }
+            std::size_t kept = std::size_t(-1), free = std::size_t(-1);
+            bool steadyOnce = false;
+            double convergedKept = 1e9, convergedFree = 1e9;
+            for (std::size_t n = 50; n <= t.size(); n += 50)
+            {
+                const std::vector<double> tn(t.begin(), t.begin() + n), Hn(H.begin(), H.begin() + n),
+                    eHn(eH.begin(), eH.begin() + n), eSn(eS.begin(), eS.begin() + n),
+                    dPn(dP.begin(), dP.begin() + n), pn(pl.begin(), pl.begin() + n);
+                const ss::bedSeries b{&tn, &Hn, &eHn, &eSn, &dPn, &pn};
+                const ss::monitorState st = ss::monitorTest(b, c, 0.1, dt, kept);
+                const ss::monitorState sf = ss::monitorTest(b, c, 0.1, dt);
+                if (tn.back() <= 12)
+                {
+                    if (st.steady && kept < n && st.onset > kept) ++keptLater;
+                    if (sf.steady && free < n && sf.onset > free) ++candidateLater;
+                    steadyOnce = steadyOnce || st.steady;
+                    if (st.averaging && st.v.converged) convergedKept = std::min(convergedKept, tn.back());
+                    if (sf.averaging && sf.v.converged) convergedFree = std::min(convergedFree, tn.back());
+                }
+                kept = st.steady ? st.onset : std::size_t(-1);
+                free = sf.steady ? sf.onset : std::size_t(-1);
+                if (n == t.size() && !(st.averaging && st.v.converged)) ++drifted;
+                if (n == t.size() && !(sf.averaging && sf.v.converged)) ++driftedFree;
+                if (sf.steady < st.steady) ++morePermissive;
+            }
+            if (!steadyOnce) ++neverSteady;
+            if (convergedKept > convergedFree) ++keptSlower;
+            saved += std::min(convergedFree, 12.0) - std::min(convergedKept, 12.0);
+        }
+        check(keptLater == 0, "seeded steady series: tests where the kept onset moved later",
+              keptLater, 0, 0);
+        check(candidateLater > 0, "  ... where MSER's candidate alone moved later (> 0)",
+              candidateLater, 1, 1e9);
+        check(neverSteady == 0, "  ... seeds never steady by 12 s", neverSteady, 0, 0);
+        check(morePermissive == 0, "  ... tests steady with the kept onset, not without it",
+              morePermissive, 0, 0);
+        check(keptSlower == 0, "  ... seeds converged later with the kept onset", keptSlower, 0, 0);
+        std::printf("    (converged %.2f s earlier on average with the kept onset)\n", saved/seeds);
+        check(drifted == seeds, "  ... drift from 12 s: seeds not converged at 16 s",
+              drifted, seeds, seeds);
+        check(driftedFree == seeds, "  ... the same without the kept onset", driftedFree, seeds,
+              seeds);
     }
 
     // 6. Batches of 2 tau (5 batches in a window of 10 tau): batch means are

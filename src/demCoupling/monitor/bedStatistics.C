@@ -442,8 +442,11 @@ void Foam::functionObjects::bedStatistics::update(const bool replay)
     // at 60 L/min: a plume growing to 11 cm/s bent eq. 37 by 0.009 in a
     // window whose bed height was steady), batches of >= minBatch seconds
     const word before(status_);
-    const ss::monitorState st =
-        ss::monitorTest(series(), settings(), superficialVelocity_, time_.deltaTValue());
+    const ss::monitorState st = ss::monitorTest
+    (
+        series(), settings(), superficialVelocity_, time_.deltaTValue(),
+        onset_ >= 0 ? ss::indexAt(t_, onset_) : std::size_t(-1)
+    );
     if (!st.steady)
     {
         if (onset_ >= 0 && !replay)

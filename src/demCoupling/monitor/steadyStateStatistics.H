@@ -722,7 +722,13 @@ struct monitorState
 //    on batches of 50 samples, or the middle where MSER's minimum lies at
 //    its boundary), accepted where the window from it on has no trend in
 //    the bed height beyond the change that moves eq. 36 by the porosity
-//    tolerance (trendless);
+//    tolerance (trendless); kept (the onset of the previous test, `kept`)
+//    while its window stays trendless: the earlier of it and the new
+//    candidate that passes.  On a series stationary from its start (a run
+//    seeded from a converged one) MSER's minimum wanders among equally good
+//    truncations (the paper-settings check of alumina at 45 L/min: 8.0 s,
+//    then 10.95 s, then 7.95 s), and every move later restarted the window
+//    that the batches and minAverage count;
 //  - after minAverage seconds of window: convergence (every standard error
 //    trusted and below its tolerance, no answer drifting and no plume
 //    growing beyond their tolerances) with batches of at least minBatch
@@ -734,7 +740,8 @@ inline monitorState monitorTest
     const bedSeries& s,
     const monitorSettings& c,
     const double U,
-    const double dt
+    const double dt,
+    const std::size_t kept = std::size_t(-1)
 )
 {
     monitorState st;
@@ -747,37 +754,67 @@ inline monitorState monitorTest
         st.v.why = "no samples";
         return st;
     }
-    const std::size_t i0 = onsetCandidate(*s.H, 50);
+    const std::size_t candidate = onsetCandidate(*s.H, 50);
     const double eH = s.epsHeight->back(), H = s.H->back();
     const double tolH =
         (eH < 1 && H > 0) ? c.tolPorosity*H/(1 - eH) : HUGE_VAL;
-    if (i0 >= n || !trendless(t, *s.H, i0, B, t975(B - 2), tolH))
+    const auto steadyFrom = [&](const std::size_t i)
+    {
+        return i < n && trendless(t, *s.H, i, B, t975(B - 2), tolH);
+    };
+    // the later of the two must pass as well: the kept onset is never more
+    // permissive than the candidate alone (a drift late in a long window
+    // shows in the candidate's shorter one)
+    const std::size_t k = kept < n ? kept : candidate;
+    const std::size_t first = std::min(candidate, k), second = std::max(candidate, k);
+    if (!steadyFrom(second))
     {
         st.v.why = "the bed height is not steady (transient or drift)";
         return st;
     }
-    st.onset = i0;
-    st.steady = true;
-    if (t.back() - t[i0] < c.minAverage*(1 - 1e-9))
+    // the verdict on the window from onset i (trendless)
+    const auto from = [&](const std::size_t i)
     {
-        st.v.why = "the window is shorter than minAverage";
-        return st;
-    }
-    st.averaging = true;
-    st.v = convergence(t, monitorQuantities(s, i0, c, U), i0, B);
-    const double batchSeconds = double((n - i0)/std::size_t(B))*dt;
-    if (batchSeconds < c.minBatch*(1 - 1e-9))
+        monitorState w;
+        w.onset = i;
+        w.steady = true;
+        if (t.back() - t[i] < c.minAverage*(1 - 1e-9))
+        {
+            w.v.why = "the window is shorter than minAverage";
+            return w;
+        }
+        w.averaging = true;
+        w.v = convergence(t, monitorQuantities(s, i, c, U), i, B);
+        const double batchSeconds = double((n - i)/std::size_t(B))*dt;
+        if (batchSeconds < c.minBatch*(1 - 1e-9))
+        {
+            char buf[80];
+            std::snprintf
+            (
+                buf, sizeof(buf), "batches of %.3g s < minBatch %.3g s",
+                batchSeconds, c.minBatch
+            );
+            w.v.converged = false;
+            w.v.why = buf;
+        }
+        return w;
+    };
+    // the earlier onset where its window is trendless; where its answer has
+    // not converged but the later one's has (a kept onset early in a slow
+    // settling whose creep stays within the bed-height tolerance while the
+    // standard errors from it are not trusted: alginate at 3 L/min), the
+    // later one's answer
+    if (first < second && steadyFrom(first))
     {
-        char buf[80];
-        std::snprintf
-        (
-            buf, sizeof(buf), "batches of %.3g s < minBatch %.3g s",
-            batchSeconds, c.minBatch
-        );
-        st.v.converged = false;
-        st.v.why = buf;
+        const monitorState early = from(first);
+        if (early.averaging && early.v.converged)
+        {
+            return early;
+        }
+        const monitorState late = from(second);
+        return (late.averaging && late.v.converged) ? late : early;
     }
-    return st;
+    return from(second);
 }
 
 
