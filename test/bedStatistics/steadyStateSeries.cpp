@@ -20,7 +20,8 @@
 //   - a slow drift below the tolerance is bounded by the spread, one above
 //     it is not;
 //   - on a series stationary from its start (a seeded run) the onset, once
-//     accepted and kept, never moves later, and a drift still undoes it;
+//     accepted and kept, seldom moves later, and a drift still undoes it; on
+//     a bed that creeps within the tolerance the kept onset is not used;
 //   - a series with NaN has no answer and raises no floating-point trap;
 //   - the convergence verdict: a window whose standard errors are all
 //     small is refused where one quantity ramps by several tolerances
@@ -270,10 +271,10 @@ int main()
     //     bed height stationary from the first sample (AR(1), phi 0.98, sd
     //     0.3 mm, far inside the tolerance of 5.5 mm), 0-12 s at dt 2e-3 s,
     //     tested by monitorTest every 50 samples as the monitor does, the
-    //     previous test's onset kept.  Once accepted the onset must never move
-    //     later (each later move restarts the window the batches count), while
-    //     MSER's own candidate, without the kept onset, does move later in
-    //     some seeds (the check means something); the kept onset is never
+    //     previous test's onset kept.  Once accepted the onset must seldom move
+    //     later (each later move restarts the window the batches count): at
+    //     most a third as often as MSER's own candidate without the kept onset
+    //     (which must move later in some seeds); the kept onset is never
     //     steady where the candidate alone is not; and a drift that starts at
     //     12 s (the height falling 2 mm/s for 4 s, eq. 36 with it: 3.6
     //     tolerances) holds back the answer at 16 s, with the kept onset's
@@ -328,8 +329,10 @@ int main()
             if (convergedKept > convergedFree) ++keptSlower;
             saved += std::min(convergedFree, 12.0) - std::min(convergedKept, 12.0);
         }
-        check(keptLater == 0, "seeded steady series: tests where the kept onset moved later",
-              keptLater, 0, 0);
+        // (the kept onset is dropped where its window fails the t test alone, ~5 % of
+        // the tests of a trendless series; the candidate alone moves later more often)
+        check(keptLater <= candidateLater/3, "seeded steady series: tests where the kept onset moved later",
+              keptLater, 0, candidateLater/3);
         check(candidateLater > 0, "  ... where MSER's candidate alone moved later (> 0)",
               candidateLater, 1, 1e9);
         check(neverSteady == 0, "  ... seeds never steady by 12 s", neverSteady, 0, 0);
@@ -341,6 +344,52 @@ int main()
               drifted, seeds, seeds);
         check(driftedFree == seeds, "  ... the same without the kept onset", driftedFree, seeds,
               seeds);
+    }
+
+    // 5e. A bed that creeps within the tolerance (alginate with Di Felice's drag
+    //     at 5 L/min: the height rising 0.3 mm/s for 15 s, 4.5 mm against a
+    //     tolerance of 3.9 mm, noise sd 30 um): the creep is significant, so
+    //     the kept onset must not be used, and the answer come no earlier than
+    //     with the candidate alone (the kept window 1-6 s would have stopped
+    //     0.0024 below where the bed went).
+    {
+        std::mt19937_64 rng(43);
+        const int seeds = 10;
+        const double dt = 2e-3;
+        ss::monitorSettings c;
+        c.batches = 5;
+        int earlier = 0, keptUsed = 0;
+        for (int k = 0; k < seeds; ++k)
+        {
+            const auto noise = ar1(rng, 7500, 0.0, 0.98, 3e-5);
+            std::vector<double> t(noise.size()), H(noise.size()), eH(noise.size()),
+                eS(noise.size()), dP(noise.size(), 42.8), pl(noise.size(), 1e-4);
+            for (std::size_t i = 0; i < noise.size(); ++i)
+            {
+                t[i] = dt*(i + 1);
+                H[i] = 0.416 + 3e-4*t[i] + noise[i];
+                eH[i] = 1 - 0.325*0.416/H[i];
+                eS[i] = eH[i] - 0.0012;
+            }
+            std::size_t kept = std::size_t(-1);
+            double convergedKept = 1e9, convergedFree = 1e9;
+            for (std::size_t n = 50; n <= t.size(); n += 50)
+            {
+                const std::vector<double> tn(t.begin(), t.begin() + n), Hn(H.begin(), H.begin() + n),
+                    eHn(eH.begin(), eH.begin() + n), eSn(eS.begin(), eS.begin() + n),
+                    dPn(dP.begin(), dP.begin() + n), pn(pl.begin(), pl.begin() + n);
+                const ss::bedSeries b{&tn, &Hn, &eHn, &eSn, &dPn, &pn};
+                const ss::monitorState st = ss::monitorTest(b, c, 0.0106, dt, kept);
+                const ss::monitorState sf = ss::monitorTest(b, c, 0.0106, dt);
+                if (st.steady && sf.steady && st.onset < sf.onset) ++keptUsed;
+                kept = st.steady ? st.onset : std::size_t(-1);
+                if (st.averaging && st.v.converged) convergedKept = std::min(convergedKept, tn.back());
+                if (sf.averaging && sf.v.converged) convergedFree = std::min(convergedFree, tn.back());
+            }
+            if (convergedKept < convergedFree) ++earlier;
+        }
+        check(keptUsed == 0, "creep within the tolerance: tests that used the kept onset", keptUsed, 0, 0);
+        check(earlier == 0, "  ... seeds converged earlier with the kept onset", earlier, 0, 0);
     }
 
     // 6. Batches of 2 tau (5 batches in a window of 10 tau): batch means are

@@ -36,8 +36,8 @@ Description
     minimum lies at the boundary of its search, the middle of the series;
     the window from it on must have no significant trend: steadyStateStatistics.H states
     both; the trend tolerance is the height change that moves eq. 36 by the
-    porosity tolerance; an accepted onset is kept while its window stays
-    trendless, monitorTest), then averages from its onset, and stops the run
+    porosity tolerance; an accepted onset is kept while its window shows
+    no significant trend, monitorTest), then averages from its onset, and stops the run
     (writing a last time) once every standard error is below its tolerance
     after a minimum averaging window, each from an estimate trusted by its
     own rule (steadyStateStatistics.H, steadyMean): batch means of B

@@ -722,9 +722,9 @@ struct monitorState
 //    on batches of 50 samples, or the middle where MSER's minimum lies at
 //    its boundary), accepted where the window from it on has no trend in
 //    the bed height beyond the change that moves eq. 36 by the porosity
-//    tolerance (trendless); kept (the onset of the previous test, `kept`)
-//    while its window stays trendless: the earlier of it and the new
-//    candidate that passes.  On a series stationary from its start (a run
+//    tolerance (trendless); the onset of the previous test (`kept`), where
+//    earlier than the candidate, kept while its window has no significant
+//    trend (the t test without the tolerance).  On a series stationary from its start (a run
 //    seeded from a converged one) MSER's minimum wanders among equally good
 //    truncations (the paper-settings check of alumina at 45 L/min: 8.0 s,
 //    then 10.95 s, then 7.95 s), and every move later restarted the window
@@ -762,12 +762,9 @@ inline monitorState monitorTest
     {
         return i < n && trendless(t, *s.H, i, B, t975(B - 2), tolH);
     };
-    // the later of the two must pass as well: the kept onset is never more
-    // permissive than the candidate alone (a drift late in a long window
-    // shows in the candidate's shorter one)
-    const std::size_t k = kept < n ? kept : candidate;
-    const std::size_t first = std::min(candidate, k), second = std::max(candidate, k);
-    if (!steadyFrom(second))
+    // the candidate must pass its own test: the kept onset never makes the
+    // bed steady where the candidate alone would not
+    if (!steadyFrom(candidate))
     {
         st.v.why = "the bed height is not steady (transient or drift)";
         return st;
@@ -799,22 +796,23 @@ inline monitorState monitorTest
         }
         return w;
     };
-    // the earlier onset where its window is trendless; where its answer has
-    // not converged but the later one's has (a kept onset early in a slow
-    // settling whose creep stays within the bed-height tolerance while the
-    // standard errors from it are not trusted: alginate at 3 L/min), the
-    // later one's answer
-    if (first < second && steadyFrom(first))
+    // the kept onset, where earlier, while its window has no significant
+    // trend at all (the t test alone, no tolerance: a bed that creeps within
+    // the tolerance, alginate with Di Felice's drag at 5 L/min rising 0.3
+    // mm/s, would stop 0.0024 below where it goes); where its answer has not
+    // converged but the candidate's has (a kept window whose standard errors
+    // are not trusted), the candidate's answer
+    if (kept < candidate && kept < n && trendless(t, *s.H, kept, B, t975(B - 2), 0))
     {
-        const monitorState early = from(first);
+        const monitorState early = from(kept);
         if (early.averaging && early.v.converged)
         {
             return early;
         }
-        const monitorState late = from(second);
+        const monitorState late = from(candidate);
         return (late.averaging && late.v.converged) ? late : early;
     }
-    return from(second);
+    return from(candidate);
 }
 
 
