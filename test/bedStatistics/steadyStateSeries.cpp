@@ -31,6 +31,7 @@
 
 #include <cfenv>
 #include <cmath>
+#include <initializer_list>
 #include <cstdio>
 #include <random>
 #include <string>
@@ -53,6 +54,18 @@ static std::vector<double> ar1(std::mt19937_64& rng, std::size_t n, double mu,
     }
     return x;
 }
+
+// The six series of bed.dat as the monitor had them at its n-th sample
+struct seriesPrefix
+{
+    std::vector<double> v[6];
+    seriesPrefix(std::initializer_list<const std::vector<double>*> x, const std::size_t n)
+    {
+        int k = 0;
+        for (const std::vector<double>* y : x) v[k++].assign(y->begin(), y->begin() + n);
+    }
+    ss::bedSeries series() const { return {&v[0], &v[1], &v[2], &v[3], &v[4], &v[5]}; }
+};
 
 int main()
 {
@@ -305,10 +318,9 @@ int main()
             double convergedKept = 1e9, convergedFree = 1e9;
             for (std::size_t n = 50; n <= t.size(); n += 50)
             {
-                const std::vector<double> tn(t.begin(), t.begin() + n), Hn(H.begin(), H.begin() + n),
-                    eHn(eH.begin(), eH.begin() + n), eSn(eS.begin(), eS.begin() + n),
-                    dPn(dP.begin(), dP.begin() + n), pn(pl.begin(), pl.begin() + n);
-                const ss::bedSeries b{&tn, &Hn, &eHn, &eSn, &dPn, &pn};
+                const seriesPrefix p({&t, &H, &eH, &eS, &dP, &pl}, n);
+                const ss::bedSeries b = p.series();
+                const std::vector<double>& tn = p.v[0];
                 const ss::monitorState st = ss::monitorTest(b, c, 0.1, dt, kept);
                 const ss::monitorState sf = ss::monitorTest(b, c, 0.1, dt);
                 if (tn.back() <= 12)
@@ -375,10 +387,9 @@ int main()
             double convergedKept = 1e9, convergedFree = 1e9;
             for (std::size_t n = 50; n <= t.size(); n += 50)
             {
-                const std::vector<double> tn(t.begin(), t.begin() + n), Hn(H.begin(), H.begin() + n),
-                    eHn(eH.begin(), eH.begin() + n), eSn(eS.begin(), eS.begin() + n),
-                    dPn(dP.begin(), dP.begin() + n), pn(pl.begin(), pl.begin() + n);
-                const ss::bedSeries b{&tn, &Hn, &eHn, &eSn, &dPn, &pn};
+                const seriesPrefix p({&t, &H, &eH, &eS, &dP, &pl}, n);
+                const ss::bedSeries b = p.series();
+                const std::vector<double>& tn = p.v[0];
                 const ss::monitorState st = ss::monitorTest(b, c, 0.0106, dt, kept);
                 const ss::monitorState sf = ss::monitorTest(b, c, 0.0106, dt);
                 if (st.steady && sf.steady && st.onset < sf.onset) ++keptUsed;
