@@ -724,8 +724,9 @@ struct monitorState
 //    the bed height beyond the change that moves eq. 36 by the porosity
 //    tolerance (trendless); the onset of the previous test (`kept`), where
 //    earlier than the candidate, kept while its window has no significant
-//    trend (the t test without the tolerance).  On a series stationary from its start (a run
-//    seeded from a converged one) MSER's minimum wanders among equally good
+//    trend (the t test without the tolerance).  On a series stationary from
+//    its start (a run seeded from a converged one) MSER's minimum wanders
+//    among equally good
 //    truncations (the paper-settings check of alumina at 45 L/min: 8.0 s,
 //    then 10.95 s, then 7.95 s), and every move later restarted the window
 //    that the batches and minAverage count;
@@ -758,13 +759,9 @@ inline monitorState monitorTest
     const double eH = s.epsHeight->back(), H = s.H->back();
     const double tolH =
         (eH < 1 && H > 0) ? c.tolPorosity*H/(1 - eH) : HUGE_VAL;
-    const auto steadyFrom = [&](const std::size_t i)
-    {
-        return i < n && trendless(t, *s.H, i, B, t975(B - 2), tolH);
-    };
     // the candidate must pass its own test: the kept onset never makes the
     // bed steady where the candidate alone would not
-    if (!steadyFrom(candidate))
+    if (candidate >= n || !trendless(t, *s.H, candidate, B, t975(B - 2), tolH))
     {
         st.v.why = "the bed height is not steady (transient or drift)";
         return st;
@@ -802,7 +799,7 @@ inline monitorState monitorTest
     // mm/s, would stop 0.0024 below where it goes); where its answer has not
     // converged but the candidate's has (a kept window whose standard errors
     // are not trusted), the candidate's answer
-    if (kept < candidate && kept < n && trendless(t, *s.H, kept, B, t975(B - 2), 0))
+    if (kept < candidate && trendless(t, *s.H, kept, B, t975(B - 2), 0))
     {
         const monitorState early = from(kept);
         if (early.averaging && early.v.converged)
