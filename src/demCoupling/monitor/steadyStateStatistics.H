@@ -726,10 +726,9 @@ struct monitorState
 //    earlier than the candidate, kept while its window has no significant
 //    trend (the t test without the tolerance).  On a series stationary from
 //    its start (a run seeded from a converged one) MSER's minimum wanders
-//    among equally good
-//    truncations (the paper-settings check of alumina at 45 L/min: 8.0 s,
-//    then 10.95 s, then 7.95 s), and every move later restarted the window
-//    that the batches and minAverage count;
+//    among equally good truncations (the paper-settings check of alumina at
+//    45 L/min: 8.0 s, then 10.95 s, then 7.95 s), and every move later
+//    restarted the window that the batches and minAverage count;
 //  - after minAverage seconds of window: convergence (every standard error
 //    trusted and below its tolerance, no answer drifting and no plume
 //    growing beyond their tolerances) with batches of at least minBatch
