@@ -4,8 +4,14 @@
 // when it would have called the run converged, or what held it back at the
 // end.  A diagnostic: "would this run have stopped with these tolerances?"
 //
-//   replay bed.dat U_superficial [batches minAverage minBatch tolPorosity
-//          tolPressureDrop tolPlume]
+//   replay bed.dat[,bed.dat...] U_superficial [batches minAverage minBatch
+//          tolPorosity tolPressureDrop tolPlume]
+//
+// A restarted run writes a new series from its start time (0/bed.dat, then
+// 2.9/bed.dat, ...), and the restart rewrites the times after the last write
+// time that the first run had reached.  Give the files in order, comma
+// separated: a sample at or before the last one held replaces the held ones
+// from its time on, so the replay sees each time once, as the monitor did.
 #include "steadyStateStatistics.H"
 
 #include <cstdio>
@@ -20,7 +26,7 @@ int main(int argc, char** argv)
 {
     if (argc < 3)
     {
-        std::fprintf(stderr, "usage: %s bed.dat U [B minAverage minBatch tolEps tolDP tolPlume]\n", argv[0]);
+        std::fprintf(stderr, "usage: %s bed.dat[,bed.dat...] U [B minAverage minBatch tolEps tolDP tolPlume]\n", argv[0]);
         return 2;
     }
     const double U = std::atof(argv[2]);
@@ -32,19 +38,39 @@ int main(int argc, char** argv)
     const double tolPlume = argc > 8 ? std::atof(argv[8]) : 0.1;
 
     std::vector<double> t, H, eH, eS, dP, plume;
-    std::ifstream in(argv[1]);
-    std::string line;
-    while (std::getline(in, line))
+    std::size_t replaced = 0;
+    std::stringstream files(argv[1]);
+    std::string file;
+    while (std::getline(files, file, ','))
     {
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream is(line);
-        std::vector<double> v;
-        std::string w;
-        while (is >> w) v.push_back(w == "nan" ? std::nan("") : std::atof(w.c_str()));
-        if (v.size() < 5) continue;
-        t.push_back(v[0]); H.push_back(v[1]); eH.push_back(v[2]);
-        eS.push_back(v[3]); dP.push_back(v[4]);
-        plume.push_back(v.size() >= 10 ? v[9] : std::nan(""));
+        std::ifstream in(file);
+        if (!in)
+        {
+            std::fprintf(stderr, "replay: cannot open %s\n", file.c_str());
+            return 2;
+        }
+        std::string line;
+        while (std::getline(in, line))
+        {
+            if (line.empty() || line[0] == '#') continue;
+            std::istringstream is(line);
+            std::vector<double> v;
+            std::string w;
+            while (is >> w) v.push_back(w == "nan" ? std::nan("") : std::atof(w.c_str()));
+            if (v.size() < 5) continue;
+            // a restart's rewrite of times already held: keep the later run's
+            std::size_t keep = t.size();
+            while (keep > 0 && t[keep - 1] >= v[0] - 1e-9) --keep;
+            replaced += t.size() - keep;
+            for (auto* x : {&t, &H, &eH, &eS, &dP, &plume}) x->resize(keep);
+            t.push_back(v[0]); H.push_back(v[1]); eH.push_back(v[2]);
+            eS.push_back(v[3]); dP.push_back(v[4]);
+            plume.push_back(v.size() >= 10 ? v[9] : std::nan(""));
+        }
+    }
+    if (replaced)
+    {
+        std::printf("%zu samples at times written twice replaced by the later run's\n", replaced);
     }
     ss::monitorSettings c;
     c.batches = B;
