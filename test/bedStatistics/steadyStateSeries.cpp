@@ -403,6 +403,62 @@ int main()
         check(earlier == 0, "  ... seeds converged earlier with the kept onset", earlier, 0, 0);
     }
 
+    // 5f. earliestOnset: the stationary series of 5d (no drift), 0-12 s, with
+    //     every window held back to 6 s: before 6 s the bed is never steady
+    //     (and says why), no onset lies before 6 s, and the answer comes after
+    //     6 s + minAverage; without it the same seeds converge before 6 s
+    {
+        std::mt19937_64 rng(47);
+        const int seeds = 10;
+        const double dt = 2e-3;
+        ss::monitorSettings c, held;
+        c.batches = held.batches = 5;
+        held.earliestOnset = 6;
+        int steadyBefore = 0, wrongWhy = 0, onsetBefore = 0, convergedHeld = 0,
+            convergedTooEarly = 0, freeEarly = 0;
+        for (int k = 0; k < seeds; ++k)
+        {
+            const auto noise = ar1(rng, 6000, 0.0, 0.98, 3e-4);
+            std::vector<double> t(noise.size()), H(noise.size()), eH(noise.size()),
+                eS(noise.size(), 0.55), dP(noise.size(), 3600.0), pl(noise.size(), 1e-3);
+            for (std::size_t i = 0; i < noise.size(); ++i)
+            {
+                t[i] = dt*(i + 1);
+                H[i] = 0.32 + noise[i];
+                eH[i] = 1 - 0.44*0.32/H[i];
+            }
+            std::size_t kept = std::size_t(-1), keptFree = std::size_t(-1);
+            double firstHeld = 1e9, firstFree = 1e9;
+            for (std::size_t n = 50; n <= t.size(); n += 50)
+            {
+                const seriesPrefix p({&t, &H, &eH, &eS, &dP, &pl}, n);
+                const ss::bedSeries b = p.series();
+                const std::vector<double>& tn = p.v[0];
+                const ss::monitorState st = ss::monitorTest(b, held, 0.1, dt, kept);
+                const ss::monitorState sf = ss::monitorTest(b, c, 0.1, dt, keptFree);
+                if (tn.back() < 6)
+                {
+                    if (st.steady) ++steadyBefore;
+                    if (st.v.why != "before earliestOnset") ++wrongWhy;
+                }
+                if (st.steady && tn[st.onset] < 6 - 1e-9) ++onsetBefore;
+                if (st.averaging && st.v.converged) firstHeld = std::min(firstHeld, tn.back());
+                if (sf.averaging && sf.v.converged) firstFree = std::min(firstFree, tn.back());
+                kept = st.steady ? st.onset : std::size_t(-1);
+                keptFree = sf.steady ? sf.onset : std::size_t(-1);
+            }
+            if (firstHeld < 1e9) ++convergedHeld;
+            if (firstHeld < 8 - 1e-9) ++convergedTooEarly;
+            if (firstFree < 6) ++freeEarly;
+        }
+        check(steadyBefore == 0, "earliestOnset 6 s: tests steady before 6 s", steadyBefore, 0, 0);
+        check(wrongWhy == 0, "  ... tests before 6 s not saying 'before earliestOnset'", wrongWhy, 0, 0);
+        check(onsetBefore == 0, "  ... onsets before 6 s", onsetBefore, 0, 0);
+        check(convergedTooEarly == 0, "  ... seeds converged before 6 s + minAverage", convergedTooEarly, 0, 0);
+        check(convergedHeld == seeds, "  ... seeds converged by 12 s", convergedHeld, seeds, seeds);
+        check(freeEarly == seeds, "  ... without it: seeds converged before 6 s", freeEarly, seeds, seeds);
+    }
+
     // 6. Batches of 2 tau (5 batches in a window of 10 tau): batch means are
     //    not trusted, the correlation-time estimate is (SE^2 = 2 tau_u var/n);
     //    its 95 % interval must cover mu in ~95 % of the seeds where it is

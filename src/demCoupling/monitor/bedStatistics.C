@@ -84,7 +84,7 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
             "writeInterval",
             // bedStatistics
             "floor", "sliceThickness", "percentile", "minAverage",
-            "minBatch", "finalWindow", "batches", "tolerances",
+            "minBatch", "finalWindow", "batches", "tolerances", "earliestOnset",
             "stopAtConvergence", "p"
         }
     );
@@ -95,6 +95,7 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
     settings_.minAverage = dict.getOrDefault<scalar>("minAverage", 2);
     settings_.minBatch = dict.getOrDefault<scalar>("minBatch", 1);
     finalWindow_ = dict.getOrDefault<scalar>("finalWindow", 5);
+    settings_.earliestOnset = dict.getOrDefault<scalar>("earliestOnset", 0);
     settings_.batches = dict.getOrDefault<label>("batches", 10);
     stopAtConvergence_ = dict.getOrDefault<bool>("stopAtConvergence", true);
     pName_ = dict.getOrDefault<word>("p", "p");
@@ -122,6 +123,13 @@ bool Foam::functionObjects::bedStatistics::read(const dictionary& dict)
     positive("tolerances/porosity", settings_.tolPorosity);
     positive("tolerances/pressureDrop", settings_.tolPressureDrop);
     positive("tolerances/plume", settings_.tolPlume);
+    if (!(settings_.earliestOnset >= 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "bedStatistics '" << name() << "': 'earliestOnset' must be"
+            << " >= 0 [s], got " << settings_.earliestOnset
+            << exit(FatalIOError);
+    }
     if (percentile_ <= 0 || percentile_ > 100)
     {
         FatalIOErrorInFunction(dict)
@@ -788,6 +796,12 @@ void Foam::functionObjects::bedStatistics::logState(Ostream& os) const
     const std::size_t i0 = answerStart();
     if (i0 >= t_.size())
     {
+        if (t_.back() < settings_.earliestOnset)
+        {
+            os  << "not averaging yet (no window starts before"
+                << " earliestOnset " << settings_.earliestOnset << " s)" << nl;
+            return;
+        }
         os  << "not steady yet (the bed height's transient is not over)"
             << nl;
         return;
@@ -835,7 +849,13 @@ void Foam::functionObjects::bedStatistics::writeSteady() const
         << " halfWidth95 = 1.96 SE)" << nl
         << "status      " << status_ << nl
         << "onset       " << onset_ << nl
-        << "tEnd        " << t_.back() << nl
+        << "tEnd        " << t_.back() << nl;
+    if (settings_.earliestOnset > 0)
+    {
+        os  << "# no window starts before earliestOnset [s]" << nl
+            << "earliestOnset " << settings_.earliestOnset << nl;
+    }
+    os
         << "tolerances  porosity " << settings_.tolPorosity << " pressureDrop "
         << settings_.tolPressureDrop << " plume " << settings_.tolPlume << nl
         << "# superficial velocity [m/s] (the inflow over the column's"

@@ -58,7 +58,11 @@ Description
     stays: the standard errors alone called such beds converged).
     steady.dat names the method used and what held the answer back (holdsBack), and the log
     says it whenever that changes.  endTime
-    still bounds it.  A restarted run continues the series of the earlier
+    still bounds it.  earliestOnset holds every window back to a given
+    time: a bed that drifts more slowly than any window can show (the alginate
+    bed at 4.5 L/min moved eq. 37 by 0.015 over 8-31 s while its 5-s window at
+    2-7 s had no significant trend) is averaged where the paper averaged it.
+    A restarted run continues the series of the earlier
     output folders (every postProcessing/<name>/<time>/bed.dat, up to its
     start time).
 
@@ -86,6 +90,10 @@ Description
                 percentile      99;     // bed top [%]
                 minAverage      2;      // shortest averaging window [s]
                 minBatch        1;      // shortest batch [s] (oscillating beds)
+                earliestOnset   0;      // no window starts before it [s]
+                                        // (the paper's comparisons start 5 s
+                                        // after its pseudo-steady state, sec. 4:
+                                        // alumina 9 s, alginate 15 s)
                 finalWindow     5;      // a run ending not steady: the means
                                         // over its last 5 s [s]
                 batches         10;     // batch means

@@ -648,6 +648,16 @@ inline verdict convergence
 }
 
 
+//- First sample index at or after time t0 (t sorted)
+inline std::size_t indexAt(const std::vector<double>& t, const double t0)
+{
+    return std::size_t
+    (
+        std::lower_bound(t.begin(), t.end(), t0) - t.begin()
+    );
+}
+
+
 //- The bedStatistics monitor's settings (its dictionary's entries)
 struct monitorSettings
 {
@@ -657,6 +667,7 @@ struct monitorSettings
     double tolPorosity = 0.003;
     double tolPressureDrop = 0.005; // relative
     double tolPlume = 0.1;          // of the superficial velocity
+    double earliestOnset = 0;       // [s] no window starts before it
 };
 
 
@@ -754,7 +765,16 @@ inline monitorState monitorTest
         st.v.why = "no samples";
         return st;
     }
-    const std::size_t candidate = onsetCandidate(*s.H, 50);
+    // the earliest onset the case allows (the paper, sec. 4: its comparisons
+    // start 5 s after the pseudo-steady state, 15 s for alginate): nothing
+    // before it is a candidate, and before it the bed is not steady
+    const std::size_t first = indexAt(t, c.earliestOnset);
+    if (first >= n)
+    {
+        st.v.why = "before earliestOnset";
+        return st;
+    }
+    const std::size_t candidate = std::max(onsetCandidate(*s.H, 50), first);
     const double eH = s.epsHeight->back(), H = s.H->back();
     const double tolH =
         (eH < 1 && H > 0) ? c.tolPorosity*H/(1 - eH) : HUGE_VAL;
@@ -809,16 +829,6 @@ inline monitorState monitorTest
         return (late.averaging && late.v.converged) ? late : early;
     }
     return from(candidate);
-}
-
-
-//- First sample index at or after time t0 (t sorted)
-inline std::size_t indexAt(const std::vector<double>& t, const double t0)
-{
-    return std::size_t
-    (
-        std::lower_bound(t.begin(), t.end(), t0) - t.begin()
-    );
 }
 
 
