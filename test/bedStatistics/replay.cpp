@@ -5,7 +5,7 @@
 // end.  A diagnostic: "would this run have stopped with these tolerances?"
 //
 //   replay bed.dat[,bed.dat...] U_superficial [batches minAverage minBatch
-//          tolPorosity tolPressureDrop tolPlume]
+//          tolPorosity tolPressureDrop tolPlume earliestOnset]
 //
 // A restarted run writes a new series from its start time (0/bed.dat, then
 // 2.9/bed.dat, ...), and the restart rewrites the times after the last write
@@ -26,7 +26,7 @@ int main(int argc, char** argv)
 {
     if (argc < 3)
     {
-        std::fprintf(stderr, "usage: %s bed.dat[,bed.dat...] U [B minAverage minBatch tolEps tolDP tolPlume]\n", argv[0]);
+        std::fprintf(stderr, "usage: %s bed.dat[,bed.dat...] U [B minAverage minBatch tolEps tolDP tolPlume earliestOnset]\n", argv[0]);
         return 2;
     }
     const double U = std::atof(argv[2]);
@@ -36,6 +36,7 @@ int main(int argc, char** argv)
     const double tolEps = argc > 6 ? std::atof(argv[6]) : 0.003;
     const double tolDP = argc > 7 ? std::atof(argv[7]) : 0.005;
     const double tolPlume = argc > 8 ? std::atof(argv[8]) : 0.1;
+    const double earliestOnset = argc > 9 ? std::atof(argv[9]) : 0;
 
     std::vector<double> t, H, eH, eS, dP, plume;
     std::size_t replaced = 0;
@@ -79,6 +80,7 @@ int main(int argc, char** argv)
     c.tolPorosity = tolEps;
     c.tolPressureDrop = tolDP;
     c.tolPlume = tolPlume;
+    c.earliestOnset = earliestOnset;
     const double dt = t.size() > 1 ? t[1] - t[0] : 0;
     std::string why = "no samples";
     std::size_t kept = std::size_t(-1);     // the onset of the previous test, as the monitor keeps it
