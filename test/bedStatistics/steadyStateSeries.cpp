@@ -457,6 +457,41 @@ int main()
         check(convergedTooEarly == 0, "  ... seeds converged before 6 s + minAverage", convergedTooEarly, 0, 0);
         check(convergedHeld == seeds, "  ... seeds converged by 12 s", convergedHeld, seeds, seeds);
         check(freeEarly == seeds, "  ... without it: seeds converged before 6 s", freeEarly, seeds, seeds);
+        // a turnover across the floor: the height steady to 5 s, falling 2 mm/s over 5-9 s
+        // (8 mm: 3.6 tolerances), steady after; the answer comes from the transient's end
+        // (MSER's, within the last ~1.5 mm of the fall), not from 6 s (whose window holds
+        // the fall: at 7.5 s 3 mm of it remain), by 16 s.  (Here MSER on the whole series
+        // finds the fall's end by itself; the search from the floor on, which monitorTest
+        // falls back to, was needed by the alginate bed at 2 L/min, whose turnover ran
+        // 12-24 s: without it never steady to 35 s, with it converged at 29.4 s)
+        int rampSteadyEarly = 0, rampConverged = 0;
+        for (int k = 0; k < seeds; ++k)
+        {
+            const auto noise = ar1(rng, 8000, 0.0, 0.98, 3e-4);
+            std::vector<double> t(noise.size()), H(noise.size()), eH(noise.size()),
+                eS(noise.size(), 0.55), dP(noise.size(), 3600.0), pl(noise.size(), 1e-3);
+            for (std::size_t i = 0; i < noise.size(); ++i)
+            {
+                t[i] = dt*(i + 1);
+                H[i] = 0.32 - 2e-3*std::min(std::max(t[i] - 5, 0.0), 4.0) + noise[i];
+                eH[i] = 1 - 0.44*0.32/H[i];
+            }
+            std::size_t kept = std::size_t(-1);
+            bool converged = false;
+            for (std::size_t n = 50; n <= t.size(); n += 50)
+            {
+                const seriesPrefix p({&t, &H, &eH, &eS, &dP, &pl}, n);
+                const ss::monitorState st = ss::monitorTest(p.series(), held, 0.1, dt, kept);
+                if (st.averaging && st.v.converged && p.v[0][st.onset] < 7.5) ++rampSteadyEarly;
+                kept = st.steady ? st.onset : std::size_t(-1);
+                converged = converged || (st.averaging && st.v.converged);
+            }
+            if (converged) ++rampConverged;
+        }
+        check(rampSteadyEarly == 0, "  ... a fall over 5-9 s: answers from before 7.5 s",
+              rampSteadyEarly, 0, 0);
+        check(rampConverged == seeds, "  ... seeds converged by 16 s, from the fall's end",
+              rampConverged, seeds, seeds);
     }
 
     // 6. Batches of 2 tau (5 batches in a window of 10 tau): batch means are

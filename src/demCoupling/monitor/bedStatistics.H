@@ -61,7 +61,9 @@ Description
     still bounds it.  earliestOnset holds every window back to a given
     time: a bed that drifts more slowly than any window can show (the alginate
     bed at 4.5 L/min moved eq. 37 by 0.015 over 8-31 s while its 5-s window at
-    2-7 s had no significant trend) is averaged where the paper averaged it.
+    2-7 s had no significant trend) is averaged where the paper averaged it;
+    where the bed moves across that time (a turnover), the window starts at
+    the transient's end that MSER finds in the series after it.
     A restarted run continues the series of the earlier
     output folders (every postProcessing/<name>/<time>/bed.dat, up to its
     start time).

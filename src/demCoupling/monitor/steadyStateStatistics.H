@@ -766,18 +766,32 @@ inline monitorState monitorTest
         return st;
     }
     // the earliest onset the case allows (the paper, sec. 4: its comparisons
-    // start 5 s after the pseudo-steady state, 15 s for alginate): nothing
-    // before it is a candidate, and before it the bed is not steady
+    // start 5 s after the pseudo-steady state, 15 s for alginate): before it
+    // the bed is not steady; after it the candidate is MSER's, held back to
+    // that time, and where the bed height moves in the window from there
+    // (a turnover that runs across it), the end of the transient that MSER
+    // finds in the series from that time on
     const std::size_t first = indexAt(t, c.earliestOnset);
     if (first >= n)
     {
         st.v.why = "before earliestOnset";
         return st;
     }
-    const std::size_t candidate = std::max(onsetCandidate(*s.H, 50), first);
     const double eH = s.epsHeight->back(), H = s.H->back();
     const double tolH =
         (eH < 1 && H > 0) ? c.tolPorosity*H/(1 - eH) : HUGE_VAL;
+    std::size_t candidate = std::max(onsetCandidate(*s.H, 50), first);
+    if
+    (
+        first > 0
+     && (candidate >= n || !trendless(t, *s.H, candidate, B, t975(B - 2), tolH))
+    )
+    {
+        candidate = first + onsetCandidate
+        (
+            std::vector<double>(s.H->begin() + first, s.H->end()), 50
+        );
+    }
     // the candidate must pass its own test: the kept onset never makes the
     // bed steady where the candidate alone would not
     if (candidate >= n || !trendless(t, *s.H, candidate, B, t975(B - 2), tolH))
