@@ -780,21 +780,23 @@ inline monitorState monitorTest
     const double eH = s.epsHeight->back(), H = s.H->back();
     const double tolH =
         (eH < 1 && H > 0) ? c.tolPorosity*H/(1 - eH) : HUGE_VAL;
+    const auto heightSteadyFrom = [&](const std::size_t i)
+    {
+        return i < n && trendless(t, *s.H, i, B, t975(B - 2), tolH);
+    };
     std::size_t candidate = std::max(onsetCandidate(*s.H, 50), first);
-    if
-    (
-        first > 0
-     && (candidate >= n || !trendless(t, *s.H, candidate, B, t975(B - 2), tolH))
-    )
+    bool steadyFrom = heightSteadyFrom(candidate);
+    if (first > 0 && !steadyFrom)
     {
         candidate = first + onsetCandidate
         (
             std::vector<double>(s.H->begin() + first, s.H->end()), 50
         );
+        steadyFrom = heightSteadyFrom(candidate);
     }
     // the candidate must pass its own test: the kept onset never makes the
     // bed steady where the candidate alone would not
-    if (candidate >= n || !trendless(t, *s.H, candidate, B, t975(B - 2), tolH))
+    if (!steadyFrom)
     {
         st.v.why = "the bed height is not steady (transient or drift)";
         return st;
