@@ -117,6 +117,12 @@ int main(int argc, char *argv[])
     const auto tStart = clock::now();
     const scalar simStart = runTime.value();
     scalar sumDEM = 0, sumCoupling = 0, sumCFD = 0;
+    // the DEM's counters and clocks before the time loop (the restart file
+    // carries the rebuilds on; a packing or settling at set-up is not this
+    // loop's): the summary gives the loop's share
+    const std::uint64_t rebuildsStart =
+        coupling.cloud().system().stats().neighbourRebuilds;
+    const dem::Timings timingsStart = coupling.cloud().system().timings();
     #include "runStatistics.H"
 
     Info<< "\nStarting time loop\n" << endl;
@@ -305,6 +311,31 @@ int main(int argc, char *argv[])
         << 100*sumCFD/tot << " %)" << nl
         << "    DEM particle-steps per second "
         << (sumDEM > 0 ? n*nSub/sumDEM : 0) << nl;
+    {
+        // where the DEM's time goes (the slowest rank's share of each part):
+        // a bed whose particles move fast rebuilds its neighbour lists often,
+        // a dense one has many contacts
+        const dem::System& sys = coupling.cloud().system();
+        dem::Timings tm = sys.timings();
+        tm.pairs -= timingsStart.pairs;
+        tm.walls -= timingsStart.walls;
+        tm.neighbour -= timingsStart.neighbour;
+        tm.integrate -= timingsStart.integrate;
+        const std::uint64_t rebuilds =
+            sys.stats().neighbourRebuilds - rebuildsStart;
+        // contact pairs, each touching two particles
+        const scalar contacts =
+            returnReduce(scalar(sys.stats().contacts), sumOp<scalar>());
+        Info<< "    DEM parts: contact pairs "
+            << returnReduce(tm.pairs, maxOp<scalar>()) << " s, walls "
+            << returnReduce(tm.walls, maxOp<scalar>()) << " s, neighbour lists "
+            << returnReduce(tm.neighbour, maxOp<scalar>()) << " s ("
+            << label(rebuilds) << " rebuilds, one every "
+            << (rebuilds > 0 ? nSub/scalar(rebuilds) : nSub) << " steps),"
+            << " integration " << returnReduce(tm.integrate, maxOp<scalar>())
+            << " s; contacts per particle at the end "
+            << 2*contacts/max(scalar(n), scalar(1)) << nl;
+    }
     if (Pstream::parRun())
     {
         // the halo: ghost refreshes, migrations, ghost selection, and the
