@@ -323,7 +323,8 @@ int main(int argc, char *argv[])
         tm.integrate -= timingsStart.integrate;
         const std::uint64_t rebuilds =
             sys.stats().neighbourRebuilds - rebuildsStart;
-        // contact pairs, each touching two particles
+        // contact pairs, each touching two particles (summed over the ranks,
+        // as run.dat's: a pair across two ranks counts on both)
         const scalar contacts =
             returnReduce(scalar(sys.stats().contacts), sumOp<scalar>());
         Info<< "    DEM parts: contact pairs "
