@@ -150,10 +150,10 @@ def campaign_point(bed, Q):
     and lift at the fast preset that started from the packed bed or from it stretched to
     R-Z's porosity ('expanded ...'; the start does not change the answer: 75 L/min, within
     0.0001, validation/costOfAccuracy/results/README.md), as the STEADY_FIELDS of a results
-    row plus `source`; None if the campaign has none.  Such a point is the reference run of
-    the studies that vary one thing on the paper's bed (mesh, size distribution): the same
-    tutorial, packed bed (tutorial_packed_bed), mesh (lsfbColumnMesh as shipped) and monitor
-    (5 batch means, 2 s at least), so it is not run twice."""
+    row plus `source` and `start`; None if the campaign has none.  Such a point is the
+    reference run of the studies that vary one thing on the paper's bed (mesh, size
+    distribution): the same tutorial, packed bed (tutorial_packed_bed), mesh (lsfbColumnMesh
+    as shipped) and monitor (5 batch means, 2 s at least), so it is not run twice."""
     import csv
     import os
     top = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -165,26 +165,34 @@ def campaign_point(bed, Q):
                 and (c["start"] == "packed" or c["start"].startswith("expanded")) \
                 and float(c["flowRate_Lpm"]) == Q:
             r = {k: c[k] for k in STEADY_FIELDS if k in c}
-            r.update(t_onset=c["t_steady"], source=f"validation/{bed}Bed campaign")
+            r.update(t_onset=c["t_steady"], source=f"validation/{bed}Bed campaign",
+                     start=c["start"])
             return r
     return None
 
 
 def write_result_row(path, fields, keys, new):
     """Put row `new` into the CSV at path (columns `fields`), replacing the row with the same
-    values of `keys`; rows sorted by the keys."""
+    values of `keys`; rows sorted by the keys.  Columns the file has beyond `fields` (a newer
+    version of the study added them) are kept, after `fields`: a study still running with
+    the older columns writes its row without losing theirs."""
     import csv
     import os
     rows = list(csv.DictReader(open(path))) if os.path.isfile(path) else []
+    if rows:
+        fields = list(fields) + [k for k in rows[0] if k not in fields]
 
     def key(r):
         return tuple(float(r[k]) if k.endswith("_Lpm") else r[k] for k in keys)
     rows = [r for r in rows if key(r) != key(new)] + [{k: new.get(k, "") for k in fields}]
     rows.sort(key=key)
-    with open(path, "w", newline="") as f:
+    # written beside and renamed: a study that fails while writing leaves the former table
+    tmp = path + ".tmp"
+    with open(tmp, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields)
         w.writeheader()
         w.writerows(rows)
+    os.replace(tmp, path)
 
 
 def pack_value(path, key):
@@ -227,3 +235,66 @@ def copy_tutorial(tutorial, case):
     shutil.copytree(tutorial, case, ignore=shutil.ignore_patterns(
         "[0-9].[0-9]*", "[1-9]*", "processor*", "VTK", "postProcessing", "log.*", "polyMesh",
         "packedBed.restart", ".continuedFrom"))
+
+
+_HOMOGENEOUS = {}   # (bed, drag, flow rates) -> porosities: a report asks for each line twice
+
+
+def homogeneous_porosities(bed, drag, Qs, who="study"):
+    """The porosities at which the drag law carries a homogeneous bed of the tutorial's
+    particles at the flow rates Qs [L/min] (lsfbDragMap -homogeneousBed: the solver's own drag
+    classes; the fluid of the tutorial's transportProperties): the law's own Richardson-Zaki
+    line, which a homogeneous simulated bed follows."""
+    import os
+    import subprocess
+    import lsfbRichardsonZaki as rz
+    from lsfbFoamIO import foam_entry
+    key = (bed, drag, tuple(float(q) for q in Qs))
+    if key in _HOMOGENEOUS:
+        return list(_HOMOGENEOUS[key])
+    top = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    tut = os.path.join(top, "tutorials", f"{bed}Bed")
+    tpl = os.path.join(tut, "constant", "packBed")
+    d, rhoP = pack_value(tpl, "particleDiameter"), pack_value(tpl, "density")
+    rho = float(foam_entry(tut, "constant/transportProperties", "rho"))
+    mu = rho * float(foam_entry(tut, "constant/transportProperties", "nu"))
+    law = f"{drag}:paper" if drag == "Gidaspow" else drag
+    U = " ".join(f"{rz.superficial_velocity(q):.9g}" for q in Qs)
+    out = subprocess.run(
+        ["bash", "-c", f". {top}/etc/bashrc > /dev/null 2>&1 && lsfbDragMap -homogeneousBed "
+         f"'{d} {rhoP}' -U '{U}' -rhoF {rho:.9g} -mu {mu:.9g} -laws {law}"],
+        capture_output=True, text=True)
+    try:
+        eps = [float(ln.split(",")[2]) for ln in out.stdout.strip().splitlines()[1:]]
+        assert len(eps) == len(Qs)
+    except (IndexError, ValueError, AssertionError):
+        raise SystemExit(f"{who}: lsfbDragMap -homogeneousBed failed:\n{out.stdout}{out.stderr}")
+    _HOMOGENEOUS[key] = tuple(eps)
+    return eps
+
+
+def homogeneous_porosity(bed, drag, Q, who="study"):
+    """homogeneous_porosities at one flow rate, which must hold a bed (0 < eps < 1)."""
+    eps = homogeneous_porosities(bed, drag, [Q], who)[0]
+    if not 0 < eps < 1:
+        raise SystemExit(f"{who}: {drag} at {Q:g} L/min holds no homogeneous bed of the "
+                         f"{bed} particles (lsfbDragMap -homogeneousBed gives {eps:g})")
+    return eps
+
+
+def expanded_packed_bed(folder, text, packed, phi, why, who="study"):
+    """A packed bed (demPackBed input `text`, as pack_input writes it, and its restart
+    `packed`) stretched along the axis, at rest, to the mean solid fraction phi (demPackBed
+    expandFrom, src/dem/README.md), made once in `folder`; `why` says in its input where phi
+    comes from.  Returns the restart's path, or None where phi is denser than the packed bed
+    to its top (the caller then starts from the packed bed)."""
+    import os
+    text += (f"expandFrom       {os.path.abspath(packed)}   # expanded start ({who})\n"
+             f"expandSolidFraction {phi:.6f}   # {why}\n")
+    try:
+        return packed_bed(folder, text, who)
+    except SystemExit:
+        log = os.path.join(folder, "log.demPackBed")
+        if "is not denser than that" not in (open(log).read() if os.path.isfile(log) else ""):
+            raise
+        return None
