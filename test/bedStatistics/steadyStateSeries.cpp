@@ -67,6 +67,26 @@ struct seriesPrefix
     ss::bedSeries series() const { return {&v[0], &v[1], &v[2], &v[3], &v[4], &v[5]}; }
 };
 
+// A monitor record sampled every dt from dt on: the bed height height(t) plus the noise,
+// eq. 36 from the same particles (0.44 solid in 0.32 m), the other series constant
+struct heightRecord
+{
+    std::vector<double> t, H, eH, eS, dP, pl;
+    template<class Height>
+    heightRecord(const std::vector<double>& noise, const double dt, Height height)
+    :
+        t(noise.size()), H(noise.size()), eH(noise.size()), eS(noise.size(), 0.55),
+        dP(noise.size(), 3600.0), pl(noise.size(), 1e-3)
+    {
+        for (std::size_t i = 0; i < noise.size(); ++i)
+        {
+            t[i] = dt*(i + 1);
+            H[i] = height(t[i]) + noise[i];
+            eH[i] = 1 - 0.44*0.32/H[i];
+        }
+    }
+};
+
 int main()
 {
     int failures = 0;
@@ -418,20 +438,14 @@ int main()
             convergedTooEarly = 0, freeEarly = 0;
         for (int k = 0; k < seeds; ++k)
         {
-            const auto noise = ar1(rng, 6000, 0.0, 0.98, 3e-4);
-            std::vector<double> t(noise.size()), H(noise.size()), eH(noise.size()),
-                eS(noise.size(), 0.55), dP(noise.size(), 3600.0), pl(noise.size(), 1e-3);
-            for (std::size_t i = 0; i < noise.size(); ++i)
-            {
-                t[i] = dt*(i + 1);
-                H[i] = 0.32 + noise[i];
-                eH[i] = 1 - 0.44*0.32/H[i];
-            }
+            const heightRecord r(ar1(rng, 6000, 0.0, 0.98, 3e-4), dt,
+                                 [](double) { return 0.32; });
+            const std::vector<double>& t = r.t;
             std::size_t kept = std::size_t(-1), keptFree = std::size_t(-1);
             double firstHeld = 1e9, firstFree = 1e9;
             for (std::size_t n = 50; n <= t.size(); n += 50)
             {
-                const seriesPrefix p({&t, &H, &eH, &eS, &dP, &pl}, n);
+                const seriesPrefix p({&r.t, &r.H, &r.eH, &r.eS, &r.dP, &r.pl}, n);
                 const ss::bedSeries b = p.series();
                 const std::vector<double>& tn = p.v[0];
                 const ss::monitorState st = ss::monitorTest(b, held, 0.1, dt, kept);
@@ -467,20 +481,14 @@ int main()
         int rampSteadyEarly = 0, rampConverged = 0;
         for (int k = 0; k < seeds; ++k)
         {
-            const auto noise = ar1(rng, 8000, 0.0, 0.98, 3e-4);
-            std::vector<double> t(noise.size()), H(noise.size()), eH(noise.size()),
-                eS(noise.size(), 0.55), dP(noise.size(), 3600.0), pl(noise.size(), 1e-3);
-            for (std::size_t i = 0; i < noise.size(); ++i)
-            {
-                t[i] = dt*(i + 1);
-                H[i] = 0.32 - 2e-3*std::min(std::max(t[i] - 5, 0.0), 4.0) + noise[i];
-                eH[i] = 1 - 0.44*0.32/H[i];
-            }
+            const heightRecord r(ar1(rng, 8000, 0.0, 0.98, 3e-4), dt, [](double t)
+                                 { return 0.32 - 2e-3*std::min(std::max(t - 5, 0.0), 4.0); });
+            const std::vector<double>& t = r.t;
             std::size_t kept = std::size_t(-1);
             bool converged = false;
             for (std::size_t n = 50; n <= t.size(); n += 50)
             {
-                const seriesPrefix p({&t, &H, &eH, &eS, &dP, &pl}, n);
+                const seriesPrefix p({&r.t, &r.H, &r.eH, &r.eS, &r.dP, &r.pl}, n);
                 const ss::monitorState st = ss::monitorTest(p.series(), held, 0.1, dt, kept);
                 if (st.averaging && st.v.converged && p.v[0][st.onset] < 7.5) ++rampSteadyEarly;
                 kept = st.steady ? st.onset : std::size_t(-1);
