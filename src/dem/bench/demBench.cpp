@@ -8,19 +8,26 @@
  * usage: demBench [--beds alumina,alginate] [--n N] [--steps S] [--threads 1,2]
  *                 [--workdir DIR] [--liggghts 0|1] [--ligsteps S] [--lig2 0|1]
  *                 [--liggghts-dir DIR] [--pack-threads T] [--skin F] [--inner-skin F]
- *                 [--repeat R]
+ *                 [--repeat R] [--restart FILE]
  *   --repeat R each configuration is timed R times (default 3), interleaved; the best counts
  *   One thread runs pinned to core 0 (where LIGGGHTS is pinned: the ratio) and, when 2 threads
  *   are asked for, also to core 1: on a VM the cores are not equally fast (10% apart here), so
  *   the 2-thread rate is given against core 0 and against the mean of both cores.
  *   --n N      particles per bed (default: the paper's count; smaller = a short version in the
  *              same D = 0.10 m column)
+ *   --restart FILE  time the state of a libdem restart instead of a packed bed, e.g. a fluidized
+ *              bed written by lsfbDemFoam (<case>/<time>/dem/system.restart), at its own dt_DEM
+ *              and with the fluid's forces of its last coupling step, which the restart carries
+ *              and which hold the bed up over the timed steps as over one coupling interval (a
+ *              fluidized bed has far fewer touching pairs per candidate than a packed one, which
+ *              changes where the time goes)
  *   The packed bed is cached in WORKDIR as a libdem restart (packing a full bed takes minutes);
  *   LIGGGHTS reads the same bed as a data file and runs src/dem/bench/liggghts/common.in
  *   (the project's LIGGGHTS input: the same contact law, materials and walls).
  */
 #include <sched.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -98,20 +105,24 @@ struct PinToCore {
   }
 };
 
+/// --restart: a state of another run (its own time step and coupling forces)
+bool gFromRestart = false;
+
 double timeOurs(const std::string& restart, int threads, int core, int steps,
                 double& contactsPerP, dem::Timings& tm, std::uint64_t& rebuilds) {
   std::unique_ptr<PinToCore> pin;
   if (core >= 0) pin = std::make_unique<PinToCore>(core);
   dem::System s = dem::System::readRestart(restart);
   s.setThreads(threads);
+  const double dt = gFromRestart ? s.timeStep() : 1e-5;
   if (gSkin > 0 || gInnerSkin > 0)
     s.setNeighbourSkins(gSkin > 0 ? gSkin : s.settings().skinFraction,
                         gInnerSkin > 0 ? gInnerSkin : s.settings().innerSkinFraction);
-  s.advance(50 * 1e-5);  // warm-up (first list build, caches)
+  s.advance(50 * dt);  // warm-up (first list build, caches)
   const dem::Timings t0 = s.timings();
   const std::uint64_t r0 = s.stats().neighbourRebuilds;
   const auto a = std::chrono::steady_clock::now();
-  s.advance(steps * 1e-5);
+  s.advance(steps * dt);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
   contactsPerP = 2.0 * double(s.stats().contacts) / double(s.size());
   tm = s.timings();
@@ -204,6 +215,9 @@ const char* const usage =
     "  --liggghts-dir DIR  the LIGGGHTS inputs (common.in; default: " LSFB_LIGGGHTS_DIR ")\n"
     "  --skin F            neighbour-list skin over d (default: the library's)\n"
     "  --inner-skin F      inner skin over d (default: the library's)\n"
+    "  --restart FILE      time this libdem restart's state (e.g. a fluidized bed that\n"
+    "                      lsfbDemFoam wrote: <case>/<time>/dem/system.restart) at its own\n"
+    "                      dt_DEM and coupling forces, instead of the packed beds (no LIGGGHTS)\n"
     "  -h, --help          this text\n";
 
 int main(int argc, char** argv) {
@@ -225,6 +239,7 @@ int main(int argc, char** argv) {
   bool lig = true, lig2 = false;
   int packThreads = 1;
   int repeat = 3;
+  std::string fromRestart;
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string k = argv[a], v = argv[a + 1];
     if (k == "--beds")
@@ -251,6 +266,8 @@ int main(int argc, char** argv) {
       gInnerSkin = std::atof(v.c_str());
     else if (k == "--liggghts-dir")
       ligDir = v;
+    else if (k == "--restart")
+      fromRestart = v;
     else if (k == "--pack-threads")
       packThreads = std::max(1, std::atoi(v.c_str()));
     else {
@@ -259,23 +276,35 @@ int main(int argc, char** argv) {
     }
   }
   if (ligSteps < 0) ligSteps = steps;
+  if (!fromRestart.empty()) {
+    if (!exists(fromRestart)) {
+      std::cerr << "demBench: --restart " << fromRestart << ": no such file\n";
+      return 2;
+    }
+    gFromRestart = true;
+    beds = "restart";
+    lig = false;  // LIGGGHTS runs the packed beds only
+  }
   std::system(("mkdir -p " + workdir).c_str());
   const std::vector<Bed> all = {{"alumina", 3.09e-3, 3586, 72400},
-                                {"alginate", 2.66e-3, 1029, 107960}};
+                                {"alginate", 2.66e-3, 1029, 107960},
+                                {"restart", 0, 0, 0}};
   try {
     for (const std::string& name : split(beds)) {
       const Bed* b = nullptr;
       for (const auto& x : all)
         if (x.name == name) b = &x;
-      if (!b) {
+      if (!b || (name == "restart" && !gFromRestart)) {
         std::cerr << "unknown bed " << name << "\n";
         return 2;
       }
       const std::size_t count = n > 0 ? std::size_t(n) : b->n;
-      const std::string restart = workdir + "/" + name + "_" + std::to_string(count) + ".restart";
+      const std::string restart = gFromRestart
+          ? fromRestart
+          : workdir + "/" + name + "_" + std::to_string(count) + ".restart";
       dem::PackSpec spec = specFor(*b, count);
       spec.threads = packThreads;
-      if (!exists(restart)) {
+      if (!gFromRestart && !exists(restart)) {
         std::cout << "[" << name << "] packing " << count << " particles (cached in " << restart
                   << ") ..." << std::endl;
         const auto a = std::chrono::steady_clock::now();
@@ -286,7 +315,18 @@ int main(int argc, char** argv) {
         s.writeRestart(restart);
       }
       dem::System bed = dem::System::readRestart(restart);
-      const dem::BedMeasures bm = dem::measureBed(bed, 0, 0, 0.05, 0, 1.1);
+      const double dtBed = gFromRestart ? bed.timeStep() : 1e-5;
+      if (gFromRestart)
+        std::printf("[restart] %s: dt_DEM %g s, its coupling forces held\n", restart.c_str(),
+                    dtBed);
+      // a restart's floor: its lowest particle bottom (lsfbDemFoam's beds stand at z = 0.1 m)
+      double floorZ = 0;
+      if (gFromRestart && bed.size() > 0) {
+        floorZ = 1e30;
+        for (std::size_t i = 0; i < bed.size(); ++i)
+          floorZ = std::min(floorZ, bed.positions()[i][2] - bed.radii()[i]);
+      }
+      const dem::BedMeasures bm = dem::measureBed(bed, 0, 0, 0.05, floorZ, 1.1);
       std::printf(
           "[%s] %zu particles, bed height %.4f m, solid fraction %.4f, contacts/p %.3f, "
           "max overlap/d %.4f\n",
@@ -366,7 +406,7 @@ int main(int argc, char** argv) {
         }
         std::printf("[%s] best of %d: libdem %s %.4g particle-steps/s, %.3g s per simulated s%s\n",
                     name.c_str(), repeat, label(configs[q]).c_str(), best[q],
-                    double(bed.size()) / 1e-5 / best[q], extra.c_str());
+                    double(bed.size()) / dtBed / best[q], extra.c_str());
       }
       if (lig) {
         std::printf("[%s] best of %d: LIGGGHTS 1 core %.4g particle-steps/s\n", name.c_str(),

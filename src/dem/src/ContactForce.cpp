@@ -43,20 +43,30 @@ namespace dem {
 
 namespace {
 
-/// Contacts are processed in blocks: a scalar pass gathers the data of every contact candidate
-/// of the inner list into structure-of-arrays buffers (no test, no branch: in a dense bed ~95% of
-/// the candidates touch), a branch-free loop evaluates the law on the whole block with a touch
-/// mask (vectorised: SSE2 by default, AVX2/AVX-512 clones picked at run time), and a scalar pass
-/// scatters forces, torques and histories. 64 contacts a block keep the buffers in L1.
+/// Contacts are processed in blocks of consecutive inner-list candidates: a branch-free pass
+/// packs the candidates that may touch (centre distance below R_i + R_j, with a margin: the law
+/// decides), a branch-free loop evaluates the law on the packed candidates with a touch mask
+/// (vectorised: SSE2 by default, AVX2/AVX-512 clones picked at run time), and a scalar pass
+/// scatters forces, torques and histories; the other candidates lose their history. In a packed
+/// bed ~80% of the candidates touch; in a fluidized one ~10% (alginate at 4.5 L/min: 1.6
+/// candidates per particle, 0.18 touching), whose law would otherwise run on nine lanes in ten
+/// for exact zeros. The result is the same to the bit: the law runs on the same numbers, and a
+/// candidate that does not touch adds exact zeros. 64 contacts a block keep the buffers in L1.
 constexpr int kBlock = 64;
+/// The packing pass's margin on (R_i + R_j)^2: generous against the last bit of a contracted
+/// (FMA) distance in the law's clones, so the law, not the packing, decides every touch.
+constexpr double kPackReach = 1.0 + 1e-9;
 /// Added to the law's denominators (see lawBody): far below any touching value (it changes none
 /// of their bits), far above the overflow of 1/x.
 constexpr double kTiny = 1e-150;
 
-/// Per-contact pair constants, only for several radii or materials (filled by a scalar pass).
+/// Per-contact pair constants, only for several radii or materials (filled by a scalar pass),
+/// and the packed candidates of a block: their place in the block, rows, partners, histories.
 struct BlockIn {
   alignas(64) double rs[kBlock], rStar[kBlock], mStar[kBlock], ri[kBlock], rj[kBlock];
   double kn[kBlock], kt[kBlock], gn[kBlock], gt[kBlock], mus[kBlock], mur[kBlock];
+  double h[3 * kBlock];
+  int at[kBlock], i[kBlock], j[kBlock];
 };
 /// Where the law reads the kinematics of a block of candidates: the packed x, v, w arrays, the
 /// row i and partner j of each candidate, and its stored tangential overlap h (3 per candidate).
@@ -189,20 +199,21 @@ DEM_LAW_BLOCK(lawPerPairRolling, false, true)
 DEM_LAW_BLOCK(lawPerPair, false, false)
 #undef DEM_LAW_BLOCK
 
-/// Scatter of one evaluated block: histories back to the inner list (entries e0 ..), forces and
-/// torques onto i and j, contact counts. The candidates of one row i are consecutive: its sums
-/// stay in registers. A candidate that does not touch adds exact zeros and clears its history.
-/// A reaction on a particle of a later thread range (j >= b1) is deferred.
+/// Scatter of the nc packed candidates of one evaluated block: histories back to the block's
+/// entries of the inner list (h: the block's first; at: each packed candidate's place in the
+/// block), forces and torques onto i and j, contact counts. The candidates of one row i are
+/// consecutive: its sums stay in registers. A packed candidate that does not touch adds exact
+/// zeros and clears its history. A reaction on a particle of a later thread range (j >= b1) is
+/// deferred.
 /// @return the number of touching candidates
-inline int scatterBlock(int nc, int e0, const BlockOut& out, const int* __restrict ci,
-                        const int* __restrict cj, int b1, double* __restrict F,
-                        double* __restrict T, double* __restrict H, int* __restrict cc,
-                        std::vector<Deferred>& def, double& maxOvInOut) {
+inline int scatterBlock(int nc, const int* __restrict at, const BlockOut& out,
+                        const int* __restrict ci, const int* __restrict cj, int b1,
+                        double* __restrict F, double* __restrict T, double* __restrict h,
+                        int* __restrict cc, std::vector<Deferred>& def, double& maxOvInOut) {
   int iCur = ci[0];
   double fi0 = 0, fi1 = 0, fi2 = 0, ti0 = 0, ti1 = 0, ti2 = 0;
   int nci = 0, touching = 0;
   double maxOv = maxOvInOut;
-  double* __restrict h = H + 3 * e0;
   auto closeRow = [&]() {  // the row sums of particle iCur
     F[3 * iCur] += fi0;
     F[3 * iCur + 1] += fi1;
@@ -220,9 +231,9 @@ inline int scatterBlock(int nc, int e0, const BlockOut& out, const int* __restri
       nci = 0;
       iCur = i;
     }
-    h[3 * c] = out.hx[c];
-    h[3 * c + 1] = out.hy[c];
-    h[3 * c + 2] = out.hz[c];
+    h[3 * at[c]] = out.hx[c];
+    h[3 * at[c] + 1] = out.hy[c];
+    h[3 * at[c] + 2] = out.hz[c];
     const int tc = int(out.touch[c]);
     const double fx = out.fx[c], fy = out.fy[c], fz = out.fz[c];
     fi0 += fx;
@@ -290,10 +301,37 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
   def.clear();
   const int eBegin = s.innerStart[b0], eEnd = s.innerStart[b1];
   BlockSource src{s.x[0].data(), s.v[0].data(), s.w[0].data(), nullptr, nullptr, nullptr};
+  const double* X = s.x[0].data();
+  const double rsMono = 2 * s.monoRadius;
   for (int e0 = eBegin; e0 < eEnd; e0 += kBlock) {
-    const int nc = std::min(kBlock, eEnd - e0);
-    const int* ci = I + e0;
-    const int* cj = J + e0;
+    const int nb = std::min(kBlock, eEnd - e0);
+    const int* bi = I + e0;
+    const int* bj = J + e0;
+    double* hb = H + 3 * std::size_t(e0);
+    // the candidates that may touch, packed (branch-free: each writes its place, the count
+    // moves on where it may touch)
+    int nc = 0;
+    for (int c = 0; c < nb; ++c) {
+      const int i3 = 3 * bi[c], j3 = 3 * bj[c];
+      const double rs = kMono ? rsMono : R[bi[c]] + R[bj[c]];
+      const double dx = X[j3] - X[i3], dy = X[j3 + 1] - X[i3 + 1], dz = X[j3 + 2] - X[i3 + 2];
+      in.at[nc] = c;
+      nc += int(dx * dx + dy * dy + dz * dz < kPackReach * rs * rs);
+    }
+    // every history of the block is cleared; the law's candidates get theirs back below
+    const int* at = in.at;
+    for (int k = 0; k < nc; ++k) {
+      const int c = at[k];
+      in.i[k] = bi[c];
+      in.j[k] = bj[c];
+      in.h[3 * k] = hb[3 * c];
+      in.h[3 * k + 1] = hb[3 * c + 1];
+      in.h[3 * k + 2] = hb[3 * c + 2];
+    }
+    std::fill(hb, hb + 3 * nb, 0.0);
+    if (nc == 0) continue;
+    const int* ci = in.i;
+    const int* cj = in.j;
     if (!kUniform)
       for (int c = 0; c < nc; ++c) {
         const int i = ci[c], j = cj[c];
@@ -315,7 +353,7 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
       }
     src.ci = ci;
     src.cj = cj;
-    src.h = H + 3 * std::size_t(e0);
+    src.h = in.h;
     if (kUniform) {
       if (rolling)
         lawUniformRolling(nc, dt, src, &in, up, &out);
@@ -327,7 +365,7 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
       else
         lawPerPair(nc, dt, src, &in, up, &out);
     }
-    contacts += std::size_t(scatterBlock(nc, e0, out, ci, cj, b1, F, T, H, cc, def, maxOv));
+    contacts += std::size_t(scatterBlock(nc, at, out, ci, cj, b1, F, T, hb, cc, def, maxOv));
   }
   contactsOut = contacts;
   maxOvOut = maxOv;
