@@ -56,6 +56,11 @@ constexpr int kBlock = 64;
 /// The packing pass's margin on (R_i + R_j)^2: generous against the last bit of a contracted
 /// (FMA) distance in the law's clones, so the law, not the packing, decides every touch.
 constexpr double kPackReach = 1.0 + 1e-9;
+/// Pack while the touching pairs are fewer than this share of the Verlet list's entries: in a
+/// packed bed ~54 % of them touch (5.5 entries and ~3 contacts a particle), and the law on
+/// every candidate is 6-8 % faster than the packing pass plus the law on ~80 %; in fluidized
+/// beds 5-15 % touch, and packing is 1.5-1.7x faster (src/dem/README.md).
+constexpr double kPackBelow = 0.4;
 /// Added to the law's denominators (see lawBody): far below any touching value (it changes none
 /// of their bits), far above the overflow of 1/x.
 constexpr double kTiny = 1e-150;
@@ -67,6 +72,10 @@ struct BlockIn {
   double kn[kBlock], kt[kBlock], gn[kBlock], gt[kBlock], mus[kBlock], mur[kBlock];
   double h[3 * kBlock];
   int at[kBlock], i[kBlock], j[kBlock];
+  int identity[kBlock];  ///< 0, 1, ...: the places of an unpacked block
+  BlockIn() {
+    for (int c = 0; c < kBlock; ++c) identity[c] = c;
+  }
 };
 /// Where the law reads the kinematics of a block of candidates: the packed x, v, w arrays, the
 /// row i and partner j of each candidate, and its stored tangential overlap h (3 per candidate).
@@ -303,11 +312,57 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
   BlockSource src{s.x[0].data(), s.v[0].data(), s.w[0].data(), nullptr, nullptr, nullptr};
   const double* X = s.x[0].data();
   const double rsMono = 2 * s.monoRadius;
+  // the pair constants of n candidates (rows ci, partners cj), for several radii or materials
+  auto fillPairConstants = [&](int n, const int* ci, const int* cj) {
+    for (int c = 0; c < n; ++c) {
+      const int i = ci[c], j = cj[c];
+      const double ri = R[i], rj = kMono ? ri : R[j];
+      const double rs = ri + rj;
+      in.rs[c] = rs;
+      in.rStar[c] = ri * rj / rs;
+      in.mStar[c] = M[i] * M[j] / (M[i] + M[j]);
+      in.ri[c] = ri;
+      in.rj[c] = rj;
+      const PairConstants& pc = table[(kSingleMaterial ? s.monoMaterial : mat[i]) * nm +
+                                      (kSingleMaterial ? s.monoMaterial : mat[j])];
+      in.kn[c] = pc.knFactor;
+      in.kt[c] = pc.ktFactor;
+      in.gn[c] = pc.gnFactor;
+      in.gt[c] = pc.gtFactor;
+      in.mus[c] = pc.muS;
+      in.mur[c] = pc.muR;
+    }
+  };
+  // the law on the first n candidates of src
+  auto law = [&](int n) {
+    if (kUniform) {
+      if (rolling)
+        lawUniformRolling(n, dt, src, &in, up, &out);
+      else
+        lawUniform(n, dt, src, &in, up, &out);
+    } else {
+      if (rolling)
+        lawPerPairRolling(n, dt, src, &in, up, &out);
+      else
+        lawPerPair(n, dt, src, &in, up, &out);
+    }
+  };
   for (int e0 = eBegin; e0 < eEnd; e0 += kBlock) {
     const int nb = std::min(kBlock, eEnd - e0);
     const int* bi = I + e0;
     const int* bj = J + e0;
     double* hb = H + 3 * std::size_t(e0);
+    if (!s.packPairs) {
+      // a dense bed: the law on every candidate of the block, in place
+      src.ci = bi;
+      src.cj = bj;
+      src.h = hb;
+      if (!kUniform) fillPairConstants(nb, bi, bj);
+      law(nb);
+      contacts +=
+          std::size_t(scatterBlock(nb, in.identity, out, bi, bj, b1, F, T, hb, cc, def, maxOv));
+      continue;
+    }
     // the candidates that may touch, packed (branch-free: each writes its place, the count
     // moves on where it may touch)
     int nc = 0;
@@ -332,39 +387,11 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
     if (nc == 0) continue;
     const int* ci = in.i;
     const int* cj = in.j;
-    if (!kUniform)
-      for (int c = 0; c < nc; ++c) {
-        const int i = ci[c], j = cj[c];
-        const double ri = R[i], rj = kMono ? ri : R[j];
-        const double rs = ri + rj;
-        in.rs[c] = rs;
-        in.rStar[c] = ri * rj / rs;
-        in.mStar[c] = M[i] * M[j] / (M[i] + M[j]);
-        in.ri[c] = ri;
-        in.rj[c] = rj;
-        const PairConstants& pc = table[(kSingleMaterial ? s.monoMaterial : mat[i]) * nm +
-                                        (kSingleMaterial ? s.monoMaterial : mat[j])];
-        in.kn[c] = pc.knFactor;
-        in.kt[c] = pc.ktFactor;
-        in.gn[c] = pc.gnFactor;
-        in.gt[c] = pc.gtFactor;
-        in.mus[c] = pc.muS;
-        in.mur[c] = pc.muR;
-      }
     src.ci = ci;
     src.cj = cj;
     src.h = in.h;
-    if (kUniform) {
-      if (rolling)
-        lawUniformRolling(nc, dt, src, &in, up, &out);
-      else
-        lawUniform(nc, dt, src, &in, up, &out);
-    } else {
-      if (rolling)
-        lawPerPairRolling(nc, dt, src, &in, up, &out);
-      else
-        lawPerPair(nc, dt, src, &in, up, &out);
-    }
+    if (!kUniform) fillPairConstants(nc, ci, cj);
+    law(nc);
     contacts += std::size_t(scatterBlock(nc, at, out, ci, cj, b1, F, T, hb, cc, def, maxOv));
   }
   contactsOut = contacts;
@@ -466,6 +493,9 @@ double SystemImpl::forces(double dtHistory, bool kick) {
   // threads). The deferred reactions are applied in range order: results are deterministic for
   // a given thread count.
   const int nr = int(rowBegin.size()) - 1;
+  // pack the candidates while few of the Verlet list's entries touch (from the previous
+  // evaluation's count: a restart holds both, and chooses as the continuous run)
+  packPairs = double(stats.contacts) < kPackBelow * double(nbrJ.size());
   std::vector<std::size_t> pc(nr, 0), wc(nr, 0);
   std::vector<double> po(nr, 0), wo(nr, 0), tp(nr, 0), tw(nr, 0);
   const std::size_t nw = walls.size();

@@ -241,6 +241,11 @@ class SystemImpl {
     CellGrid grid;
   } nbrScratch;
   std::vector<PairScratch> pairScratch;
+  /// Whether this force evaluation packs the candidates that may touch before the law
+  /// (ContactForce.cpp): set by forces() from the previous evaluation's contacts over the
+  /// Verlet list's entries, both held by a restart, so a restarted run chooses as the
+  /// continuous one. Not state.
+  bool packPairs = true;
   /// force of the particles on each wall summed over the force evaluations since the last
   /// System::wallLoads(reset), and their number (not state: a restart starts a new sum)
   std::vector<Vec3> wallLoadSum;
