@@ -50,8 +50,10 @@ namespace {
 /// scatters forces, torques and histories; the other candidates lose their history. In a packed
 /// bed ~80% of the candidates touch; in a fluidized one ~10% (alginate at 4.5 L/min: 1.6
 /// candidates per particle, 0.18 touching), whose law would otherwise run on nine lanes in ten
-/// for exact zeros. The result is the same to the bit: the law runs on the same numbers, and a
-/// candidate that does not touch adds exact zeros. 64 contacts a block keep the buffers in L1.
+/// for exact zeros. A dense bed skips the packing (kPackBelow) and runs the law on every
+/// candidate. A packed contact may take another lane of the vector loop, so its force can differ
+/// in the last bits (test_law: vector body and remainder agree to ~1e-12), as on another thread
+/// count. 64 contacts a block keep the buffers in L1.
 constexpr int kBlock = 64;
 /// The packing pass's margin on (R_i + R_j)^2: generous against the last bit of a contracted
 /// (FMA) distance in the law's clones, so the law, not the packing, decides every touch.
@@ -310,7 +312,7 @@ void pairKernel(SystemImpl& s, int range, double dt, std::size_t& contactsOut, d
   def.clear();
   const int eBegin = s.innerStart[b0], eEnd = s.innerStart[b1];
   BlockSource src{s.x[0].data(), s.v[0].data(), s.w[0].data(), nullptr, nullptr, nullptr};
-  const double* X = s.x[0].data();
+  const double* X = src.X;
   const double rsMono = 2 * s.monoRadius;
   // the pair constants of n candidates (rows ci, partners cj), for several radii or materials
   auto fillPairConstants = [&](int n, const int* ci, const int* cj) {
