@@ -497,7 +497,9 @@ double SystemImpl::forces(double dtHistory, bool kick) {
   const int nr = int(rowBegin.size()) - 1;
   // pack the candidates while few of the Verlet list's entries touch (from the previous
   // evaluation's count: a restart holds both, and chooses as the continuous run)
-  packPairs = double(stats.contacts) < kPackBelow * double(nbrJ.size());
+  packPairs = settings.contactPacking == "always" ||
+              (settings.contactPacking == "auto" &&
+               double(stats.contacts) < kPackBelow * double(nbrJ.size()));
   std::vector<std::size_t> pc(nr, 0), wc(nr, 0);
   std::vector<double> po(nr, 0), wo(nr, 0), tp(nr, 0), tw(nr, 0);
   const std::size_t nw = walls.size();

@@ -59,6 +59,14 @@ PairConstants makePairConstants(const Material& a, const Material& b, double res
   return c;
 }
 
+namespace {
+void checkContactPacking(const std::string& choice) {
+  if (choice != "auto" && choice != "always" && choice != "never")
+    throw Error("Settings::contactPacking '" + choice +
+                "' is unknown; valid choices: auto always never");
+}
+}  // namespace
+
 SystemImpl::SystemImpl(const Settings& s) : settings(s) {
   if (!(s.timeStep > 0)) throw Error("Settings::timeStep must be > 0, got " + fmt(s.timeStep));
   if (!(s.rayleighFraction > 0))
@@ -71,6 +79,7 @@ SystemImpl::SystemImpl(const Settings& s) : settings(s) {
   if (s.rollingModel != "constantTorque" && s.rollingModel != "none")
     throw Error("Settings::rollingModel '" + s.rollingModel +
                 "' is unknown; valid models: constantTorque none");
+  checkContactPacking(s.contactPacking);
   nThreads = s.threads > 0 ? s.threads : omp_get_max_threads();
   if (nThreads < 1) nThreads = 1;
   deferred.resize(nThreads);
@@ -405,6 +414,10 @@ void System::setGravity(const Vec3& g) {
     for (std::size_t i = 0; i < impl_->size(); ++i)
       impl_->f[i] += impl_->m[i] * (g - impl_->settings.gravity);
   impl_->settings.gravity = g;
+}
+void System::setContactPacking(const std::string& choice) {
+  checkContactPacking(choice);
+  impl_->settings.contactPacking = choice;
 }
 void System::setRayleighFraction(double fraction) {
   if (!(fraction > 0))

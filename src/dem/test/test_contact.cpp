@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <functional>
+#include <memory>
+#include <string>
 
 #include "TestUtil.hpp"
 #include "dem/System.hpp"
@@ -393,4 +395,69 @@ TEST(PeakOverlap, ElasticImpactMatchesHertz) {
   EXPECT_LE(s.stats().maxOverlapRatio, 0.0);  // separated: the last step has no overlap
   EXPECT_EQ(s.peakOverlapRatio(true), peak);  // reading without reset kept it
   EXPECT_EQ(s.peakOverlapRatio(false), 0.0);  // the reset cleared it
+}
+
+/// The contact loop's two paths (ContactForce.cpp: pack the candidates that may touch, or run
+/// the law on every candidate) are one law: from the same state (a restart) of a dense
+/// frictional gas with rolling friction (~1 contact per particle, sticking and sliding) and of
+/// the same spheres settled into a packed layer, the forces agree to 1e-12 of the largest after
+/// one step, and the states after 2,000 steps (0.02 s) to round-off amplified by the contacts.
+TEST(ContactLoop, PackedAndUnpackedPathsGiveTheSameForces) {
+  dem::Settings st;
+  st.timeStep = 1e-5;
+  st.gravity = Vec3(0, 0, -9.81);
+  st.threads = envThreads(1);
+  dem::System s(st);
+  const int m = s.addMaterial(alumina(0.9, 0.3, 0.2));
+  const double L = 0.03, r = 0.5 * 3.09e-3;
+  const Vec3 n[3] = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
+  for (int a = 0; a < 3; ++a) {
+    s.addPlaneWall(Vec3::Zero(), n[a], m, 0, "lo" + std::to_string(a));
+    s.addPlaneWall(L * n[a], -n[a], m, 0, "hi" + std::to_string(a));
+  }
+  // 400 spheres on a jittered lattice (spacing 1.03 d), random velocities up to 0.3 m/s
+  std::uint64_t q = 7;
+  auto uni = [&]() {
+    q = q * 6364136223846793005ull + 1442695040888963407ull;
+    return double(q >> 11) / 9007199254740992.0 - 0.5;
+  };
+  const double a0 = 1.03 * 2 * r;
+  for (int k = 0; k < 400; ++k) {
+    const Vec3 c(a0 * (0.6 + k % 9), a0 * (0.6 + (k / 9) % 9), a0 * (0.6 + k / 81));
+    s.addParticle(c + 0.02 * r * Vec3(uni(), uni(), uni()), 0.6 * Vec3(uni(), uni(), uni()), r,
+                  m);
+  }
+  s.advance(5e-3);  // a gas of collisions
+  const std::string gas = ::testing::TempDir() + "contactLoop_gas.restart";
+  s.writeRestart(gas);
+  s.advance(0.2);  // fallen and settled: a packed layer
+  const std::string bed = ::testing::TempDir() + "contactLoop_bed.restart";
+  s.writeRestart(bed);
+  for (const std::string& file : {gas, bed}) {
+    dem::System packed = dem::System::readRestart(file),
+                unpacked = dem::System::readRestart(file);
+    packed.setContactPacking("always");
+    unpacked.setContactPacking("never");
+    packed.advance(1e-5);
+    unpacked.advance(1e-5);
+    ASSERT_EQ(packed.stats().contacts, unpacked.stats().contacts) << file;
+    EXPECT_GT(packed.stats().contacts, file == bed ? 600u : 50u) << file;
+    double fMax = 0, dF = 0;
+    for (std::size_t i = 0; i < packed.size(); ++i) {
+      fMax = std::max(fMax, packed.forces()[i].norm());
+      dF = std::max(dF, (packed.forces()[i] - unpacked.forces()[i]).norm());
+    }
+    std::printf("%s: %zu contacts, largest force %.3e N, largest difference %.3e N\n",
+                file == bed ? "settled" : "gas", packed.stats().contacts, fMax, dF);
+    EXPECT_LE(dF, 1e-12 * fMax) << file;
+    packed.advance(2000 * 1e-5);
+    unpacked.advance(2000 * 1e-5);
+    double dx = 0;
+    for (std::size_t i = 0; i < packed.size(); ++i)
+      dx = std::max(dx, (packed.positions()[i] - unpacked.positions()[i]).norm());
+    std::printf("  largest position difference after 2,000 more steps %.3e m\n", dx);
+    // a packed layer near rest amplifies round-off through its sticking/sliding thresholds
+    // (1.4e-7 m here); a lost history or contact would move spheres by ~F t^2 / m ~ 1e-4 m
+    EXPECT_LT(dx, file == bed ? 1e-6 : 1e-9) << file;
+  }
 }

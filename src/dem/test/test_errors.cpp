@@ -59,6 +59,16 @@ TEST(Errors, UnknownMaterial) {
   expectError([&] { s.addPlaneWall(Vec3::Zero(), Vec3::UnitZ(), 7); }, {"unknown material"});
 }
 
+TEST(Errors, UnknownSettingsChoices) {
+  for (const char* field : {"contactModel", "rollingModel", "contactPacking"}) {
+    dem::Settings st = quiet();
+    if (std::string(field) == "contactModel") st.contactModel = "linear";
+    if (std::string(field) == "rollingModel") st.rollingModel = "linear";
+    if (std::string(field) == "contactPacking") st.contactPacking = "linear";
+    expectError([&] { dem::System s(st); }, {field, "'linear'", "unknown"});
+  }
+}
+
 TEST(Errors, TimeStepTooLarge) {
   dem::Settings st = quiet();
   st.timeStep = 1e-4;  // t_R of alumina d = 3.09 mm is 1.6e-4 s; safe fraction 0.35

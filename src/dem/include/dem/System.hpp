@@ -60,6 +60,11 @@ struct Settings {
   std::string contactModel = "hertzMindlin";
   /// Rolling resistance: "constantTorque" (eq. 7) or "none"
   std::string rollingModel = "constantTorque";
+  /// Contact loop: "auto" packs each block's candidates that may touch before the law while
+  /// few of the Verlet list's entries touch (fluidized beds), "always" / "never" force one
+  /// path (test_contact). Only the cost and the last bits of a force depend on it, never the
+  /// physics. Not in a restart: a restarted system chooses "auto" (see setContactPacking).
+  std::string contactPacking = "auto";
   /// Pair properties between two materials: "paper" = Table 1 mixing rules;
   /// restitution/friction of a pair default to the lower of the two unless
   /// set with setPairProperties().
@@ -274,6 +279,8 @@ class System {
   /// Change the guard of the time step (Settings::rayleighFraction; e.g. a time-step scan that
   /// goes past it on purpose). The current dt is checked against the new limit.
   void setRayleighFraction(double fraction);
+  /// Change the contact loop's path (Settings::contactPacking: auto, always, never).
+  void setContactPacking(const std::string& choice);
   /// OpenMP threads used.
   int threads() const;
   /// Use n threads from now on (results are deterministic for a given n).
