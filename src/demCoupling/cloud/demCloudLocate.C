@@ -75,6 +75,29 @@ void Foam::lsfb::demCloud::locate(const bool fatalIO)
         cells_.setSize(n, -1);
     }
 
+    // The face walk from each particle's last cell needs only the mesh's
+    // faces and cells: on the DEM's threads (the mesh's demand-driven face
+    // centres and areas built first, on this one), the same cell on any
+    // thread count.  The particles whose walk fails (-1), and new ones, go
+    // through the full search below, in order.
+    {
+        const polyMesh& m = mesh_;
+        (void)m.faceCentres();
+        (void)m.faceAreas();
+        (void)m.cells();
+        (void)m.faceOwner();
+        (void)m.faceNeighbour();
+        const int nThreads = system_->threads();
+        #pragma omp parallel for schedule(static) num_threads(nThreads) if(n > 2000)
+        for (label i = 0; i < n; ++i)
+        {
+            if (cells_[i] >= 0)
+            {
+                cells_[i] = walk(toFoam(pos[i]), cells_[i]);
+            }
+        }
+    }
+
     nSnapped_ = 0;
     label firstSnapped = -1;
     label lastCell = -1;
@@ -83,9 +106,16 @@ void Foam::lsfb::demCloud::locate(const bool fatalIO)
     for (label i = 0; i < n; ++i)
     {
         const point p(toFoam(pos[i]));
-        // Start from the particle's last cell, else from the previous
-        // particle's (storage is spatially sorted)
-        const label start = (cells_[i] >= 0) ? cells_[i] : lastCell;
+        // Not found by the walk from its own last cell (a new particle, or
+        // one that left it through the boundary): start from the previous
+        // particle's cell (storage is spatially sorted), else search
+        if (cells_[i] >= 0)
+        {
+            // found by the walk above
+            lastCell = cells_[i];
+            continue;
+        }
+        const label start = lastCell;
         bool snapped = false;
         const label c = locateOne(p, start, i, snapped);
 

@@ -720,6 +720,14 @@ void Foam::lsfb::demCoupling::particleForces
     const std::vector<dem::Vec3>& pos = sys.positions();
     const std::vector<std::int64_t>& ids = sys.ids();
 
+    // Each particle's forces depend only on its own state and the fluid's
+    // fields (the force models hold no state: dragFluctuation draws from a
+    // hash of id and time): the loop runs on the DEM's threads, and gives the
+    // same bits on any thread count.  Not with interpolation cellPoint, whose
+    // tet decomposition and weights the mesh builds on demand.
+    const int nThreads = interpolateToParticle_ ? 1 : sys.threads();
+
+    #pragma omp parallel for schedule(static) num_threads(nThreads) if(n > 2000)
     for (label i = 0; i < n; ++i)
     {
         particleState ps;
