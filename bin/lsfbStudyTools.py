@@ -248,6 +248,33 @@ def expanded_tutorial_bed(folder, bed, Q, packed, threads, who="study", drag="Ro
     return e, f"expanded {phi:.3f}"
 
 
+# simulated seconds at most of a study's run on the paper's beds: the alginate campaign's points
+# needed up to 47 s (a wall-side circulation forms at ~17-25 s, and no window starts before 15 s)
+MAX_TIME = {"alumina": 30.0, "alginate": 50.0}
+
+
+def max_times(arg, who="study", defaults=None):
+    """The -maxTime of a study per bed: None gives the defaults (MAX_TIME), one number is
+    every bed's, 'alumina:30/alginate:50' sets each named bed."""
+    out = dict(defaults or MAX_TIME)
+    if not arg:
+        return out
+    try:
+        return {b: float(arg) for b in out}
+    except ValueError:
+        pass
+    for part in str(arg).split("/"):
+        b, _, t = part.partition(":")
+        if b not in out:
+            raise SystemExit(f"{who}: -maxTime '{part}': unknown bed '{b}' "
+                             f"(valid: {', '.join(out)})")
+        try:
+            out[b] = float(t)
+        except ValueError:
+            raise SystemExit(f"{who}: -maxTime '{part}': expected bed:seconds")
+    return out
+
+
 def copy_tutorial(tutorial, case):
     """A fresh case from a tutorial: its set-up without results, mesh or packed bed."""
     import shutil
