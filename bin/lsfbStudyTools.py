@@ -229,18 +229,21 @@ def tutorial_packed_bed(folder, bed, threads, who="study"):
     return packed_bed(folder, pack_input(tpl, int(pack_value(tpl, "count")), 1.10, threads), who)
 
 
-def expanded_tutorial_bed(folder, bed, Q, packed, threads, who="study", drag="Rong"):
+def expanded_tutorial_bed(folder, bed, Q, packed, threads, who="study", drag="Rong", text=None):
     """The validation campaign's expanded start for one point of a study on the tutorial's bed:
-    its packed bed `packed` (tutorial_packed_bed) stretched along the axis, at rest, to the
-    solid fraction at which `drag` carries a homogeneous bed at Q [L/min], made once in
-    `folder`.  Returns (restart, 'expanded <solid fraction>'), or (packed, 'packed') where
-    that solid fraction is denser than the packed bed to its top."""
+    its packed bed `packed` (tutorial_packed_bed; or the bed of the demPackBed input `text`)
+    stretched along the axis, at rest, to the solid fraction at which `drag` carries a
+    homogeneous bed of the tutorial's particles at Q [L/min], made once in `folder`.  Returns
+    (restart, 'expanded <solid fraction>'), or (packed, 'packed') where that solid fraction
+    is denser than the packed bed to its top."""
     import os
     phi = 1 - homogeneous_porosity(bed, drag, Q, who)
-    top = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    tpl = os.path.join(top, "tutorials", f"{bed}Bed", "constant", "packBed")
-    e = expanded_packed_bed(folder, pack_input(tpl, int(pack_value(tpl, "count")), 1.10, threads),
-                            packed, phi, f"1 - {drag}'s homogeneous porosity at {Q:g} L/min", who)
+    if text is None:
+        top = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+        tpl = os.path.join(top, "tutorials", f"{bed}Bed", "constant", "packBed")
+        text = pack_input(tpl, int(pack_value(tpl, "count")), 1.10, threads)
+    e = expanded_packed_bed(folder, text, packed, phi,
+                            f"1 - {drag}'s homogeneous porosity at {Q:g} L/min", who)
     if e is None:
         print(f"  {bed} Q{Q:g}: the homogeneous bed (solid fraction {phi:.3f}) is denser than "
               "the packed bed to its top: the run starts from the packed bed", flush=True)
