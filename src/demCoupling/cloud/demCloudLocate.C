@@ -85,8 +85,6 @@ void Foam::lsfb::demCloud::locate(const bool fatalIO)
         (void)m.faceCentres();
         (void)m.faceAreas();
         (void)m.cells();
-        (void)m.faceOwner();
-        (void)m.faceNeighbour();
         const int nThreads = system_->threads();
         #pragma omp parallel for schedule(static) num_threads(nThreads) if(n > 2000)
         for (label i = 0; i < n; ++i)
