@@ -62,7 +62,9 @@ Foam::functionObjects::bedStatistics::bedStatistics
     status_("not steady"),
     superficialVelocity_(0),
     stopping_(false),
-    ended_(false)
+    ended_(false),
+    tests_(0),
+    testsWritten_(-1)
 {
     read(dict);
 }
@@ -438,6 +440,7 @@ void Foam::functionObjects::bedStatistics::update(const bool replay)
     {
         return;
     }
+    ++tests_;
     namespace ss = lsfb::steadyState;
     const double t = t_.back();
 
@@ -934,7 +937,13 @@ void Foam::functionObjects::bedStatistics::writeSteady() const
 
 bool Foam::functionObjects::bedStatistics::write()
 {
-    writeSteady();
+    // steady.dat changes with a test (every 50 samples); at the end of the
+    // run, end() writes the final answer whatever the last test
+    if (tests_ != testsWritten_)
+    {
+        writeSteady();
+        testsWritten_ = tests_;
+    }
     return true;
 }
 

@@ -72,7 +72,8 @@ Description
     steady.dat (the answer: means, standard errors, 95 % half-widths, the
     window, the onset and the status: converged, not converged or not
     steady) and the straight-line change of the bed height, eqs. 36-37 and
-    dP and the plume across the window (drift).  A run that is still not steady (no
+    dP and the plume across the window (drift); steady.dat is rewritten after
+    each test (every 50 samples) and at the end of the run.  A run that is still not steady (no
     onset) when it ends gets the means over its last finalWindow seconds
     instead (default 5 s, the paper's averaging, sec. 4: "the average among
     the last 5 seconds"): the status stays 'not steady', so no script
@@ -180,6 +181,13 @@ class bedStatistics
         std::string why_, whyLogged_, untested_;
         bool stopping_;
         bool ended_;
+        //- the tests done (one every 50 samples) and the one steady.dat
+        //  holds: write() rewrites it only after a new test (its answer
+        //  costs ~8 autocorrelation sums over the window: written every
+        //  coupling step, it took ~half of an alginate run's wall time by
+        //  ~35 s, the window being ~20 s of samples)
+        label tests_;
+        label testsWritten_;
 
         autoPtr<OFstream> bedFile_;
 
